@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-or-later
+# Installs every Debian 12 package p2pvs needs to build, test, run and make videos.
+# This is the one list of system packages; nothing else is downloaded at build time.
+set -euo pipefail
+
+PACKAGES=(
+  # toolchain
+  build-essential cmake pkg-config git
+  # ViSP and its visual servoing framework (pulls OpenCV, Eigen)
+  libvisp-dev
+  libopencv-dev libeigen3-dev
+  # point clouds and hole localisation; VTK inside PCL needs MPI's C config on Debian 12
+  libpcl-dev mpi-default-dev
+  # robot dynamics
+  libsimbody-dev
+  # offscreen rendering on the CPU (llvmpipe)
+  libosmesa6-dev libgl-dev mesa-utils
+  # config, command line, JSON logs
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  # tests and benchmarks
+  googletest libgtest-dev libgmock-dev libbenchmark-dev
+  # plots and video
+  python3 python3-matplotlib python3-numpy ffmpeg
+)
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${PACKAGES[@]}"
