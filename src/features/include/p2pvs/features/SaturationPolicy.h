@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <visp3/core/vpColVector.h>
+
+namespace p2pvs
+{
+
+//! What a saturation policy did with one raw correction.
+struct SaturationResult {
+  vpColVector correction;         //!< per-cycle tool correction (m, rad), 6-vector, always finite
+  bool rejected = false;          //!< the raw correction had a NaN or Inf and was replaced by zero
+  bool translationCapped = false; //!< the translational norm was brought down to its cap
+  bool rotationCapped = false;    //!< the rotational norm was brought down to its cap
+};
+
+/*!
+  Turns the raw correction of a visual servo, c = -L^+ e (what vpServo::computeControlLaw() returns with
+  lambda = 1, a 6-vector (translation, rotation) of the controlled frame in m and rad), into the correction sent
+  to the robot for one control cycle of length tau(). Policies may keep state across cycles (e.g. acceleration
+  limits); reset() forgets it.
+*/
+class SaturationPolicy
+{
+public:
+  virtual ~SaturationPolicy() = default;
+
+  virtual SaturationResult apply(const vpColVector &raw) = 0;
+  virtual void reset() {}
+  virtual double tau() const = 0;
+
+  //! The per-cycle correction (m, rad).
+  vpColVector correction(const vpColVector &raw) { return apply(raw).correction; }
+  //! The correction divided by tau: the twist to hold for the cycle (m/s, rad/s).
+  vpColVector twist(const vpColVector &raw) { return apply(raw).correction / tau(); }
+};
+
+} // namespace p2pvs

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include <p2pvs/features/vpBetaSaturation.h>
+
+#include <cmath>
+#include <sstream>
+
+#include <visp3/core/vpException.h>
+
+namespace
+{
+
+void requirePositive(double value, const char *name)
+{
+  if (!std::isfinite(value) || value <= 0) {
+    std::ostringstream os;
+    os << "vpBetaSaturation: " << name << " must be finite and positive, got " << value;
+    throw vpException(vpException::badValue, os.str());
+  }
+}
+
+// Scales the 3-vector starting at `first` by `gain` and brings its norm down to `cap`; returns whether it capped.
+bool scaleAndCap(vpColVector &v, unsigned int first, double gain, double cap)
+{
+  for (unsigned int i = first; i < first + 3; ++i)
+    v[i] *= gain;
+  // hypot, not sqrt of a sum of squares: a huge but finite input must not overflow to Inf and lose its direction.
+  const double norm = std::hypot(v[first], v[first + 1], v[first + 2]);
+  if (norm <= cap)
+    return false;
+  const double k = cap / norm;
+  for (unsigned int i = first; i < first + 3; ++i)
+    v[i] *= k;
+  return true;
+}
+
+} // namespace
+
+vpBetaSaturation::vpBetaSaturation(double tau, double v_max, double w_max, double beta_p, double beta_r)
+  : m_tau(tau), m_vMax(v_max), m_wMax(w_max), m_betaP(beta_p), m_betaR(beta_r)
+{
+  requirePositive(tau, "tau");
+  requirePositive(v_max, "v_max");
+  requirePositive(w_max, "w_max");
+  requirePositive(beta_p, "beta_p");
+  requirePositive(beta_r, "beta_r");
+}
+
+p2pvs::SaturationResult vpBetaSaturation::apply(const vpColVector &raw)
+{
+  if (raw.size() != 6) {
+    std::ostringstream os;
+    os << "vpBetaSaturation: the raw correction must be a 6-vector (translation, rotation), got size " << raw.size();
+    throw vpException(vpException::dimensionError, os.str());
+  }
+  p2pvs::SaturationResult r;
+  r.correction = vpColVector(6, 0.0);
+  for (unsigned int i = 0; i < 6; ++i)
+    if (!std::isfinite(raw[i])) {
+      r.rejected = true;
+      return r;
+    }
+  r.correction = raw;
+  r.translationCapped = scaleAndCap(r.correction, 0, m_betaP, m_vMax * m_tau);
+  r.rotationCapped = scaleAndCap(r.correction, 3, m_betaR, m_wMax * m_tau);
+  return r;
+}
