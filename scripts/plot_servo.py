@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
+"""Plots of a p2pvs servo run, like the paper's Figs. 7, 8 and 9, plus the speeds against their limits.
+
+Usage: plot_servo.py OUT_DIR   (reads OUT_DIR/log.csv and OUT_DIR/summary.json, writes OUT_DIR/*.png)
+"""
+import json
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def load(out):
+    data = np.genfromtxt(out / "log.csv", delimiter=",", names=True)
+    summary = json.loads((out / "summary.json").read_text())
+    return data, summary
+
+
+def finish(fig, ax, path, title):
+    ax.set_xlabel("t [s]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best")
+    ax.set_title(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def mark_start(ax, data):
+    active = data["servo_active"] > 0
+    if active.any():
+        ax.axvline(data["t"][active][0], color="grey", ls=":", lw=1, label="servo starts")
+
+
+def main():
+    out = Path(sys.argv[1])
+    d, s = load(out)
+    t = d["t"]
+    setup = f"{s['form']}, {s['saturation']}, robot {s['robot']}, camera {s['camera']}"
+
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for name in ["e11", "e12", "e21", "e22", "e13"]:
+        ax.plot(t, d[name] * 1000, label=name)
+    mark_start(ax, d)
+    ax.set_ylabel("distance error [mm]")
+    finish(fig, ax, out / "errors.png", f"Point-to-plane distance errors (cf. paper Fig. 7)\n{setup}")
+
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for name in ["x", "y", "z"]:
+        ax.plot(t, d[name], label=name)
+    mark_start(ax, d)
+    ax.set_ylabel("camera-to-hole translation cMh [m]")
+    finish(fig, ax, out / "translations.png", f"Translations x, y, z of cMh (cf. paper Fig. 8)\n{setup}")
+
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for name in ["a", "b", "c"]:
+        ax.plot(t, d[name], label=name + (" (free, not controlled)" if name == "a" else ""))
+    mark_start(ax, d)
+    ax.set_ylabel("cMh angles [deg] (R = Rz(a) Ry(b) Rx(c))")
+    finish(fig, ax, out / "rotations.png", f"Rotation angles a, b, c of cMh (cf. paper Fig. 9)\n{setup}")
+
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    a1.plot(t, d["v_norm"] * 1000, label="commanded |v|")
+    if "v_meas" in d.dtype.names:
+        a1.plot(t, d["v_meas"] * 1000, ls="--", label="measured |v|")
+    a1.axhline(s["v_max"] * 1000, color="r", ls="--", lw=1, label="v_max")
+    a1.set_ylabel("tool speed [mm/s]")
+    a1.grid(True, alpha=0.3)
+    a1.legend(loc="best")
+    a1.set_title(f"Tool speeds against their limits\n{setup}")
+    a2.plot(t, d["w_norm"], label="commanded |w|")
+    if "w_meas" in d.dtype.names:
+        a2.plot(t, d["w_meas"], ls="--", label="measured |w|")
+    a2.axhline(s["w_max"], color="r", ls="--", lw=1, label="w_max")
+    a2.set_ylabel("tool angular speed [deg/s]")
+    finish(fig, a2, out / "speeds.png", "")
+
+    print(f"wrote {out}/errors.png, translations.png, rotations.png, speeds.png")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,27 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+# The p2pvs command line: config loading and checking, the servo loop, logs, plots, video.
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+add_library(p2pvs_app STATIC
+  ConfigNode.cpp
+  ConvergenceTracker.cpp
+  KukaPose.cpp
+  Plots.cpp
+  ServoCommand.cpp
+  ServoConfig.cpp
+  ServoLog.cpp
+  ServoLoop.cpp
+)
+target_include_directories(p2pvs_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(p2pvs_app PUBLIC p2pvs_features p2pvs_sim yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(p2pvs_app PRIVATE
+  P2PVS_SOURCE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
+  P2PVS_INSTALLED_SCRIPTS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/p2pvs")
+target_compile_options(p2pvs_app PRIVATE -Wall -Wextra)
+
+add_executable(p2pvs main.cpp)
+target_link_libraries(p2pvs PRIVATE p2pvs_app)
+install(TARGETS p2pvs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_servo.py DESTINATION ${CMAKE_INSTALL_DATADIR}/p2pvs)

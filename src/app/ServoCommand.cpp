@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "ServoCommand.h"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include <visp3/core/vpMath.h>
+
+#include <p2pvs/sim/HoleSensor.h>
+#include <p2pvs/sim/KinematicRobot.h>
+
+#include "Plots.h"
+#include "ServoLog.h"
+#include "ServoLoop.h"
+
+namespace p2pvs
+{
+
+namespace
+{
+
+struct ServoOptions {
+  std::string config;
+  std::string out;
+  bool noPlots = false;
+};
+
+std::unique_ptr<Robot> makeRobot(const ServoConfig &c)
+{
+  if (c.robot == "kinematic")
+    return std::make_unique<KinematicRobot>(ServoLoop::initialWMt(c));
+  throw ConfigError(c.file + ": key 'robot': '" + c.robot + "' is not available in this build");
+}
+
+std::unique_ptr<HoleSensor> makeSensor(const ServoConfig &c)
+{
+  if (c.camera == "ideal")
+    return std::make_unique<IdealHoleSensor>(c.wMh);
+  throw ConfigError(c.file + ": key 'camera': '" + c.camera + "' is not available in this build");
+}
+
+void printSummary(const ServoSummary &s, const ServoConfig &c)
+{
+  std::cout << "status " << s.status << ", " << (s.converged ? "converged" : "NOT converged") << " to " << c.tolerance
+            << " m";
+  if (s.tConverged)
+    std::cout << " at t = " << *s.tConverged << " s after the start";
+  std::cout << "\n";
+  for (const auto &tc : s.tConvergedAt) {
+    std::cout << "  max|e| stays under " << tc.first << " m from ";
+    if (tc.second)
+      std::cout << *tc.second << " s\n";
+    else
+      std::cout << "(never)\n";
+  }
+  std::cout << "  final max|e| " << s.finalErrorMax << " m; max speeds " << s.maxVNorm << " m/s (cap " << c.vMax
+            << "), " << vpMath::deg(s.maxWNorm) << " deg/s (cap " << vpMath::deg(c.wMax) << ")\n";
+}
+
+int runServoCommand(const ServoOptions &o)
+{
+  const ServoConfig config = loadServoConfigFile(o.config);
+  std::filesystem::create_directories(o.out);
+  std::unique_ptr<Robot> robot = makeRobot(config);
+  std::unique_ptr<HoleSensor> sensor = makeSensor(config);
+  ServoSummary summary;
+  {
+    ServoLog log((std::filesystem::path(o.out) / "log.csv").string());
+    ServoLoop loop(config, *robot, *sensor);
+    summary = loop.run([&log](const CycleRecord &r) { log.write(r); });
+  } // the log is complete on disk before the plots read it
+  writeSummaryJson((std::filesystem::path(o.out) / "summary.json").string(), summary, config);
+  printSummary(summary, config);
+  std::cout << "wrote " << o.out << "/log.csv, " << o.out << "/summary.json\n";
+  if (!o.noPlots && runPlotScript("plot_servo.py", o.out) != 0) {
+    std::cerr << "error: the plots could not be made (scripts/plot_servo.py with /usr/bin/python3 and matplotlib)\n";
+    return 3;
+  }
+  return 0;
+}
+
+} // namespace
+
+void addServoCommand(CLI::App &app)
+{
+  auto opts = std::make_shared<ServoOptions>();
+  CLI::App *sub = app.add_subcommand("servo", "Run the point-to-plane visual servo from a config (see config/)");
+  sub->add_option("config", opts->config, "Servo config (YAML), e.g. config/paper_experiment.yaml")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--out", opts->out, "Output folder for log.csv, summary.json and the PNG plots")->required();
+  sub->add_flag("--no-plots", opts->noPlots, "Write the log and the summary only");
+  sub->callback([opts]() { throw CLI::RuntimeError(runServoCommand(*opts)); });
+}
+
+} // namespace p2pvs

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "ServoConfig.h"
+
+#include <visp3/core/vpMath.h>
+
+#include "KukaPose.h"
+
+namespace p2pvs
+{
+
+const std::vector<std::string> kRobotModes = {"kinematic"};
+const std::vector<std::string> kCameraModes = {"ideal"};
+
+namespace
+{
+
+const char *kPoseWhat = "[x, y, z, a, b, c] (m, deg; R = Rz(a) Ry(b) Rx(c))";
+
+vpHomogeneousMatrix readPose(const ConfigNode &node, const std::string &key, std::optional<std::vector<double> > def)
+{
+  return poseFromKuka(node.getVector(key, 6, def, kPoseWhat));
+}
+
+SaturationConfig readSaturation(const ConfigNode &servo)
+{
+  const ConfigNode::Mode m = servo.mode("saturation", "beta", {"beta"});
+  SaturationConfig s;
+  s.type = m.type;
+  s.betaP = m.options->getDouble("beta_p", 0.001, Bounds::positive(), "beta'_p, per cycle");
+  s.betaR = m.options->getDouble("beta_r", 0.001, Bounds::positive(), "beta'_r, per cycle");
+  m.options->finish();
+  return s;
+}
+
+} // namespace
+
+ServoConfig loadServoConfig(const ConfigNode &root)
+{
+  ServoConfig c;
+  c.file = root.file();
+  c.duration = root.getDouble("duration", 40.0, Bounds::positive(), "s");
+  c.startDelay = root.getDouble("start_delay", 4.0, Bounds::nonNegative(), "s");
+  c.tolerance = root.getDouble("tolerance", 1e-4, Bounds::positive(), "m");
+  c.axisLength = root.getDouble("axis_length", 0.1, Bounds::positive(), "m");
+  c.seed = static_cast<unsigned int>(root.getInt("seed", 1, Bounds::nonNegative()));
+  if (c.startDelay >= c.duration)
+    root.fail("start_delay", "a delay shorter than duration (" + std::to_string(c.duration) + " s)");
+
+  const ConfigNode servo = root.child("servo");
+  std::vector<std::string> forms;
+  for (ControlForm f : {ControlForm::PseudoInverseTool, ControlForm::PseudoInverseCamera, ControlForm::LockedRoll5x5})
+    forms.push_back(toString(f));
+  c.form = *controlFormFromString(servo.getString("form", forms[0], forms));
+  c.tau = servo.getDouble("tau", 0.004, Bounds{0.0, 1.0, true}, "s");
+  c.vMax = servo.getDouble("v_max", 0.05, Bounds::positive(), "m/s");
+  c.wMax = vpMath::rad(servo.getDouble("w_max", 40.0, Bounds::positive(), "deg/s"));
+  c.saturation = readSaturation(servo);
+  servo.finish();
+
+  const ConfigNode poses = root.child("poses");
+  c.initialCMh = readPose(poses, "initial_cMh", std::nullopt);
+  c.desiredCMh = readPose(poses, "desired_cMh", std::nullopt);
+  c.cMt = readPose(poses, "cMt", std::vector<double>{0, 0, 0, 0, 0, 0});
+  c.wMh = readPose(poses, "wMh", std::vector<double>{0, 0, 0, 0, 0, 0});
+  poses.finish();
+  if (c.initialCMh[2][3] <= 0)
+    poses.fail("initial_cMh", "a hole in front of the camera (z > 0)");
+  if (c.desiredCMh[2][3] <= 0)
+    poses.fail("desired_cMh", "a hole in front of the camera (z > 0)");
+
+  const ConfigNode::Mode robot = root.mode("robot", "kinematic", kRobotModes);
+  c.robot = robot.type;
+  c.robotOptions = robot.options;
+  const ConfigNode::Mode camera = root.mode("camera", "ideal", kCameraModes);
+  c.camera = camera.type;
+  c.cameraOptions = camera.options;
+  // Modes without options must not silently accept any.
+  if (c.robot == "kinematic")
+    c.robotOptions->finish();
+  if (c.camera == "ideal")
+    c.cameraOptions->finish();
+  root.finish();
+  return c;
+}
+
+ServoConfig loadServoConfigFile(const std::string &path) { return loadServoConfig(ConfigNode::loadFile(path)); }
+
+} // namespace p2pvs

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "ServoLog.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+#include <visp3/core/vpMath.h>
+
+#include "KukaPose.h"
+
+namespace p2pvs
+{
+
+ServoLog::ServoLog(const std::string &path) : m_out(path), m_path(path)
+{
+  if (!m_out)
+    throw std::runtime_error(path + ": cannot write the log");
+  m_out << "t,e11,e12,e21,e22,e13,x,y,z,a,b,c,v_norm,w_norm,detected,"
+           "servo_active,e11_true,e12_true,e21_true,e22_true,e13_true,mx,my,mz,ma,mb,mc,"
+           "vx,vy,vz,wx,wy,wz,v_meas,w_meas,rejected\n";
+  m_out << std::setprecision(10);
+}
+
+void ServoLog::write(const CycleRecord &r)
+{
+  auto norm3 = [](const vpColVector &v, unsigned int f) { return std::hypot(v[f], v[f + 1], v[f + 2]); };
+  m_out << r.t;
+  for (unsigned int i = 0; i < r.e.size(); ++i)
+    m_out << ',' << r.e[i];
+  for (double x : kukaFromPose(r.cMhTrue))
+    m_out << ',' << x;
+  m_out << ',' << norm3(r.toolTwist, 0) << ',' << vpMath::deg(norm3(r.toolTwist, 3)) << ',' << int(r.detected) << ','
+        << int(r.servoActive);
+  for (unsigned int i = 0; i < r.eTrue.size(); ++i)
+    m_out << ',' << r.eTrue[i];
+  if (r.detected)
+    for (double x : kukaFromPose(r.cMhMeasured))
+      m_out << ',' << x;
+  else
+    m_out << ",,,,,,";
+  for (unsigned int i = 0; i < 6; ++i)
+    m_out << ',' << (i < 3 ? r.toolTwist[i] : vpMath::deg(r.toolTwist[i]));
+  m_out << ',' << norm3(r.measuredTwist, 0) << ',' << vpMath::deg(norm3(r.measuredTwist, 3)) << ','
+        << int(r.rejected) << '\n';
+}
+
+void writeSummaryJson(const std::string &path, const ServoSummary &s, const ServoConfig &c)
+{
+  using nlohmann::json;
+  auto optional = [](const std::optional<double> &v) { return v ? json(*v) : json(nullptr); };
+  json j;
+  j["status"] = s.status;
+  j["converged"] = s.converged;
+  j["t_converged"] = optional(s.tConverged);
+  j["tolerance"] = s.tolerance;
+  json at = json::object();
+  for (const auto &tc : s.tConvergedAt) {
+    std::ostringstream key;
+    key << tc.first;
+    at[key.str()] = optional(tc.second);
+  }
+  j["t_converged_at"] = at;
+  j["final_error_max"] = s.finalErrorMax;
+  j["max_v_norm"] = s.maxVNorm;
+  j["max_w_norm"] = vpMath::deg(s.maxWNorm);
+  j["max_measured_v_norm"] = s.maxMeasuredVNorm;
+  j["max_measured_w_norm"] = vpMath::deg(s.maxMeasuredWNorm);
+  j["v_max"] = c.vMax;
+  j["w_max"] = vpMath::deg(c.wMax);
+  j["units"] = {{"t_converged", "s after start_delay"}, {"error", "m"}, {"v", "m/s"}, {"w", "deg/s"}};
+  j["cycles"] = s.cycles;
+  j["rejected_corrections"] = s.rejectedCorrections;
+  j["cycles_without_measurement"] = s.cyclesWithoutMeasurement;
+  j["form"] = toString(c.form);
+  j["saturation"] = c.saturation.type;
+  j["robot"] = c.robot;
+  j["camera"] = c.camera;
+  j["config"] = c.file;
+  std::ofstream out(path);
+  if (!out)
+    throw std::runtime_error(path + ": cannot write the summary");
+  out << j.dump(2) << '\n';
+}
+
+} // namespace p2pvs

@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "ServoLoop.h"
+
+#include <cmath>
+
+#include <visp3/core/vpException.h>
+
+#include <p2pvs/features/vpBetaSaturation.h>
+
+#include "ConvergenceTracker.h"
+
+namespace p2pvs
+{
+
+namespace
+{
+
+double maxAbs(const vpColVector &v)
+{
+  double m = 0;
+  for (unsigned int i = 0; i < v.size(); ++i)
+    m = std::max(m, std::fabs(v[i]));
+  return m;
+}
+
+double norm3(const vpColVector &v, unsigned int first)
+{
+  return std::hypot(v[first], v[first + 1], v[first + 2]);
+}
+
+} // namespace
+
+std::unique_ptr<SaturationPolicy> makeSaturationPolicy(const ServoConfig &c)
+{
+  if (c.saturation.type == "beta")
+    return std::make_unique<vpBetaSaturation>(c.tau, c.vMax, c.wMax, c.saturation.betaP, c.saturation.betaR);
+  throw ConfigError(c.file + ": key 'servo.saturation': unknown policy '" + c.saturation.type + "'");
+}
+
+vpHomogeneousMatrix ServoLoop::initialWMt(const ServoConfig &c) { return c.wMh * c.initialCMh.inverse() * c.cMt; }
+
+ServoLoop::ServoLoop(const ServoConfig &config, Robot &robot, HoleSensor &sensor)
+  : m_config(config), m_robot(robot), m_sensor(sensor)
+{
+}
+
+ServoSummary ServoLoop::run(const std::function<void(const CycleRecord &)> &onCycle)
+{
+  const ServoConfig &c = m_config;
+  PointToPlaneServo servo(c.form, c.cMt, c.desiredCMh, c.axisLength);
+  // The same feature on the true pose: ground truth for the logs and the convergence figures.
+  vpFeaturePointToPlane truth;
+  truth.setAxisLength(c.axisLength);
+  truth.setPlanesFromDesiredPose(c.desiredCMh);
+  std::unique_ptr<SaturationPolicy> policy = makeSaturationPolicy(c);
+  const vpHomogeneousMatrix tMc = c.cMt.inverse();
+
+  ServoSummary sum;
+  sum.tolerance = c.tolerance;
+  ConvergenceTracker conv({0.01, 0.001, 1e-4, c.tolerance}, c.startDelay);
+  const long cycles = std::lround(c.duration / c.tau);
+
+  CycleRecord rec;
+  for (long k = 0; k <= cycles; ++k) {
+    rec.t = k * c.tau;
+    rec.servoActive = rec.t >= c.startDelay - 1e-9;
+    const vpHomogeneousMatrix wMc = m_robot.wMt() * tMc;
+    rec.cMhTrue = wMc.inverse() * c.wMh;
+    truth.buildFrom(rec.cMhTrue);
+    rec.eTrue = truth.get_s();
+
+    rec.detected = false;
+    rec.rejected = false;
+    rec.e = vpColVector(rec.eTrue.size(), 0.0);
+    rec.toolTwist = vpColVector(6, 0.0);
+    const HoleMeasurement m = m_sensor.measure(wMc, rec.t);
+    vpColVector raw;
+    if (m.found) {
+      try {
+        raw = servo.rawToolCorrection(m.cMh);
+        rec.e = servo.error();
+        rec.cMhMeasured = m.cMh;
+        rec.detected = true;
+      } catch (const vpException &) {
+        // A measurement that is not a rigid pose is no measurement: the robot holds still this cycle.
+      }
+    }
+    if (rec.servoActive && rec.detected) {
+      const SaturationResult r = policy->apply(raw);
+      rec.rejected = r.rejected;
+      rec.toolTwist = r.correction / c.tau;
+    }
+    if (!rec.detected)
+      ++sum.cyclesWithoutMeasurement;
+    sum.rejectedCorrections += rec.rejected;
+
+    conv.add(rec.t, maxAbs(rec.eTrue));
+    sum.maxVNorm = std::max(sum.maxVNorm, norm3(rec.toolTwist, 0));
+    sum.maxWNorm = std::max(sum.maxWNorm, norm3(rec.toolTwist, 3));
+    sum.finalErrorMax = maxAbs(rec.eTrue);
+
+    rec.robotMessage.clear();
+    if (k < cycles) {
+      const RobotStepReport report = m_robot.step(rec.toolTwist, c.tau);
+      if (!report.ok)
+        rec.robotMessage = report.reason;
+      rec.measuredTwist = m_robot.measuredToolTwist();
+    } else {
+      rec.measuredTwist = vpColVector(6, 0.0);
+    }
+    sum.maxMeasuredVNorm = std::max(sum.maxMeasuredVNorm, norm3(rec.measuredTwist, 0));
+    sum.maxMeasuredWNorm = std::max(sum.maxMeasuredWNorm, norm3(rec.measuredTwist, 3));
+    ++sum.cycles;
+    if (onCycle)
+      onCycle(rec);
+  }
+  for (size_t k = 0; k < 3; ++k)
+    sum.tConvergedAt.push_back({conv.tolerances()[k], conv.timeToStayUnder(k)});
+  sum.tConverged = conv.timeToStayUnder(3);
+  sum.converged = sum.tConverged.has_value();
+  return sum;
+}
+
+} // namespace p2pvs

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <visp3/core/vpColVector.h>
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+#include <p2pvs/features/SaturationPolicy.h>
+#include <p2pvs/sim/HoleSensor.h>
+#include <p2pvs/sim/Robot.h>
+
+#include "ServoConfig.h"
+
+namespace p2pvs
+{
+
+//! What happened in one control cycle: the row of log.csv.
+struct CycleRecord {
+  double t = 0;              //!< s from the start of the run
+  bool servoActive = false;  //!< after start_delay
+  bool detected = false;     //!< the cycle had a measurement
+  vpColVector e;             //!< the servo's error (from the measurement), m; zeros without one
+  vpColVector eTrue;         //!< the same distances from the true pose, m
+  vpHomogeneousMatrix cMhTrue;
+  vpHomogeneousMatrix cMhMeasured;
+  vpColVector toolTwist;     //!< commanded tool twist (m/s, rad/s), tool frame
+  vpColVector measuredTwist; //!< tool twist the robot actually made over the previous cycle
+  bool rejected = false;     //!< the raw correction was not finite and was replaced by zero
+  std::string robotMessage;  //!< the robot's reason when it did not execute as asked
+};
+
+//! summary.json's content.
+struct ServoSummary {
+  bool converged = false;
+  std::optional<double> tConverged;               //!< s after the servo starts, for the config's tolerance
+  std::vector<std::pair<double, std::optional<double> > > tConvergedAt; //!< (tolerance, time) for 1 cm, 1 mm, 0.1 mm
+  double tolerance = 0;
+  double finalErrorMax = 0;   //!< m, true error at the end
+  double maxVNorm = 0;        //!< m/s, commanded
+  double maxWNorm = 0;        //!< rad/s, commanded
+  double maxMeasuredVNorm = 0;
+  double maxMeasuredWNorm = 0;
+  unsigned int cycles = 0;
+  unsigned int rejectedCorrections = 0;
+  unsigned int cyclesWithoutMeasurement = 0;
+  std::string status = "ok"; //!< "ok", or why the run ended early
+};
+
+//! The policy the config names.
+std::unique_ptr<SaturationPolicy> makeSaturationPolicy(const ServoConfig &config);
+
+/*!
+  The closed loop of the design card, once per tau: the sensor measures the hole from the camera's true pose, the
+  point-to-plane servo gives the raw correction, the saturation policy the cycle's tool twist, the robot moves.
+  The loop only composes: every equation lives in src/features.
+*/
+class ServoLoop
+{
+public:
+  ServoLoop(const ServoConfig &config, Robot &robot, HoleSensor &sensor);
+  ServoSummary run(const std::function<void(const CycleRecord &)> &onCycle = {});
+
+  //! The tool pose that puts the camera at the config's initial_cMh (for building a robot at the start).
+  static vpHomogeneousMatrix initialWMt(const ServoConfig &config);
+
+private:
+  const ServoConfig &m_config;
+  Robot &m_robot;
+  HoleSensor &m_sensor;
+};
+
+} // namespace p2pvs

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// p2pvs: 3D point-to-plane visual servoing for ViSP, its simulator and its tools.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <visp3/core/vpException.h>
+
+#include "ConfigNode.h"
+#include "ServoCommand.h"
+
+int main(int argc, char **argv)
+{
+  CLI::App app{"p2pvs: 3D point-to-plane visual servoing (Rosales, Heikkila, Suomalainen) on ViSP"};
+  app.require_subcommand(1);
+  p2pvs::addServoCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::RuntimeError &e) {
+    return e.get_exit_code(); // a command's own exit code
+  } catch (const CLI::ParseError &e) {
+    return app.exit(e);
+  } catch (const p2pvs::ConfigError &e) {
+    std::cerr << "error: " << e.what() << std::endl;
+    return 2;
+  } catch (const vpException &e) {
+    std::cerr << "error: " << e.getStringMessage() << std::endl;
+    return 2;
+  } catch (const std::exception &e) {
+    std::cerr << "error: " << e.what() << std::endl;
+    return 1;
+  }
+  return 0;
+}

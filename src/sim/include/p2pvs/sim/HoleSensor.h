@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <string>
+
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+namespace p2pvs
+{
+
+//! One measurement of the hole, or why there is none.
+struct HoleMeasurement {
+  bool found = false;
+  vpHomogeneousMatrix cMh; //!< the measured hole pose in the camera frame, when found
+  std::string reason;      //!< why not found
+  double stamp = 0;        //!< time (s) at which the image behind it was taken
+};
+
+//! Something that sees the hole from the camera: an ideal sensor, or a rendered depth camera plus a detector.
+class HoleSensor
+{
+public:
+  virtual ~HoleSensor() = default;
+  //! The measurement available to the controller at time t, for a camera at true pose wMc.
+  virtual HoleMeasurement measure(const vpHomogeneousMatrix &wMc, double t) = 0;
+  virtual std::string name() const = 0;
+};
+
+//! The true pose every cycle, no rendering: cMh = wMc^-1 wMh.
+class IdealHoleSensor : public HoleSensor
+{
+public:
+  explicit IdealHoleSensor(const vpHomogeneousMatrix &wMh) : m_wMh(wMh) {}
+  HoleMeasurement measure(const vpHomogeneousMatrix &wMc, double t) override
+  {
+    HoleMeasurement m;
+    m.found = true;
+    m.cMh = wMc.inverse() * m_wMh;
+    m.stamp = t;
+    return m;
+  }
+  std::string name() const override { return "ideal"; }
+
+private:
+  vpHomogeneousMatrix m_wMh;
+};
+
+} // namespace p2pvs
