@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The p2pvs command line as a user runs it: exit codes, messages, files.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+
+struct CliRun {
+  int code;
+  std::string output;
+};
+
+CliRun p2pvs(const std::string &args)
+{
+  const std::string cmd = std::string(P2PVS_EXE) + " " + args + " 2>&1";
+  FILE *pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe))
+    out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path tempDir(const std::string &name)
+{
+  const fs::path d = fs::temp_directory_path() / ("p2pvs_test_cli_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+} // namespace
+
+TEST(Cli, HelpListsTheCommandsAndTheirOptions)
+{
+  const CliRun top = p2pvs("--help");
+  EXPECT_EQ(top.code, 0);
+  EXPECT_NE(top.output.find("servo"), std::string::npos) << top.output;
+  const CliRun servo = p2pvs("servo --help");
+  EXPECT_EQ(servo.code, 0);
+  for (const char *opt : {"--out", "--no-plots", "config"})
+    EXPECT_NE(servo.output.find(opt), std::string::npos) << servo.output;
+}
+
+TEST(Cli, ABrokenConfigExitsNonZeroNamingTheFileAndTheKey)
+{
+  const fs::path d = tempDir("broken");
+  const fs::path cfg = d / "bad.yaml";
+  std::ofstream(cfg) << "servo: {tau: -1}\nposes: {initial_cMh: [0, 0, 1, 0, 0, 0], desired_cMh: [0, 0, 1, 0, 0, 0]}\n";
+  const CliRun r = p2pvs("servo " + cfg.string() + " --out " + (d / "out").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(cfg.string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'servo.tau'"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "out" / "log.csv"));
+}
+
+TEST(Cli, AMissingConfigOrAMissingOptionIsAUsageError)
+{
+  EXPECT_NE(p2pvs("servo no_such.yaml --out /tmp/x").code, 0);
+  EXPECT_NE(p2pvs("servo config/paper_experiment.yaml").code, 0);
+  EXPECT_NE(p2pvs("").code, 0);
+}
+
+TEST(Cli, ServoWritesTheLogTheSummaryAndThePlots)
+{
+  const fs::path d = tempDir("servo");
+  const CliRun r = p2pvs("servo config/paper_experiment.yaml --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char *f : {"log.csv", "summary.json", "errors.png", "translations.png", "rotations.png", "speeds.png"})
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  std::ifstream log(d / "log.csv");
+  std::string header;
+  std::getline(log, header);
+  EXPECT_EQ(header.rfind("t,e11,e12,e21,e22,e13,x,y,z,a,b,c,v_norm,w_norm,detected", 0), 0u) << header;
+  size_t rows = 0;
+  for (std::string line; std::getline(log, line);)
+    ++rows;
+  EXPECT_EQ(rows, 10001u); // 40 s at 4 ms, both ends included
+  const nlohmann::json s = nlohmann::json::parse(std::ifstream(d / "summary.json"));
+  for (const char *k : {"converged", "t_converged", "tolerance", "final_error_max", "max_v_norm", "max_w_norm"})
+    EXPECT_TRUE(s.contains(k)) << k;
+  EXPECT_TRUE(s["converged"].get<bool>());
+  fs::remove_all(d);
+}
