@@ -29,7 +29,7 @@ std::string boundsText(const Bounds &b)
   if (lo && b.min == 0 && !b.minExclusive && !hi)
     return "a number >= 0";
   if (lo && hi)
-    os << "a number in [" << b.min << ", " << b.max << "]";
+    os << "a number in " << (b.minExclusive ? "(" : "[") << b.min << ", " << b.max << "]";
   else if (lo)
     os << "a number " << (b.minExclusive ? "> " : ">= ") << b.min;
   else if (hi)

@@ -11,6 +11,7 @@ set_target_properties(p2pvs_features PROPERTIES EXPORT_NAME p2pvs OUTPUT_NAME p2
 target_include_directories(p2pvs_features PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(p2pvs_features SYSTEM PUBLIC ${VISP_INCLUDE_DIRS})
+# ViSP's include folders are added again by p2pvsConfig.cmake once ViSP is found on the user's machine.
+target_include_directories(p2pvs_features SYSTEM PUBLIC "$<BUILD_INTERFACE:${VISP_INCLUDE_DIRS}>")
 target_link_libraries(p2pvs_features PUBLIC ${VISP_LIBRARIES})
 target_compile_options(p2pvs_features PRIVATE -Wall -Wextra)

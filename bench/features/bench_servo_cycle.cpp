@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Per-cycle cost of the point-to-plane servo (buildFrom + interaction + control law + saturation) through vpServo,
+// beside ViSP's canonical PBVS cycle (vpFeatureTranslation + vpFeatureThetaU, CURRENT) and the direct 5x5 form.
+// Prints Google Benchmark's table, then each time as a ratio of the PBVS baseline measured in the same run.
+#include <benchmark/benchmark.h>
+
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <random>
+#include <vector>
+
+#include <visp3/core/vpMath.h>
+#include <visp3/visual_features/vpFeatureThetaU.h>
+#include <visp3/visual_features/vpFeatureTranslation.h>
+#include <visp3/vs/vpServo.h>
+
+#include <p2pvs/features/PointToPlaneServo.h>
+#include <p2pvs/features/vpBetaSaturation.h>
+
+namespace
+{
+
+const vpHomogeneousMatrix kCdMh(0, 0.15, 0.6, 0, 0, 0);
+const vpHomogeneousMatrix kCMt(0, 0.15, 0, 0, 0, 0);
+
+// A ring of hole poses around the paper's start, so that no cycle sees the same input as the one before.
+std::vector<vpHomogeneousMatrix> poses()
+{
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  std::vector<vpHomogeneousMatrix> out;
+  for (int i = 0; i < 64; ++i)
+    out.emplace_back(0.11 + u(rng), 0.005 + u(rng), 0.9 + u(rng), vpMath::rad(27) + u(rng), vpMath::rad(8) + u(rng),
+                     u(rng));
+  return out;
+}
+
+vpBetaSaturation paperPolicy() { return vpBetaSaturation(0.004, 0.05, vpMath::rad(40), 0.001, 0.001); }
+
+void runPointToPlane(benchmark::State &state, p2pvs::ControlForm form)
+{
+  const std::vector<vpHomogeneousMatrix> ring = poses();
+  p2pvs::PointToPlaneServo servo(form, kCMt, kCdMh);
+  vpBetaSaturation beta = paperPolicy();
+  size_t i = 0;
+  for (auto _ : state) {
+    vpColVector v = beta.twist(servo.rawToolCorrection(ring[i++ % ring.size()]));
+    benchmark::DoNotOptimize(v.data);
+  }
+}
+
+void BM_PointToPlane_vpServo_5x6(benchmark::State &state) { runPointToPlane(state, p2pvs::ControlForm::PseudoInverseTool); }
+void BM_PointToPlane_direct_5x5(benchmark::State &state) { runPointToPlane(state, p2pvs::ControlForm::LockedRoll5x5); }
+
+// ViSP's canonical position-based servo on the same poses: s = (c*tc, theta u of c*Rc), CURRENT, pseudo-inverse.
+void BM_PBVS_baseline(benchmark::State &state)
+{
+  const std::vector<vpHomogeneousMatrix> ring = poses();
+  vpFeatureTranslation t(vpFeatureTranslation::cdMc);
+  vpFeatureThetaU tu(vpFeatureThetaU::cdRc);
+  vpServo task;
+  task.setServo(vpServo::EYEINHAND_CAMERA);
+  task.setInteractionMatrixType(vpServo::CURRENT, vpServo::PSEUDO_INVERSE);
+  task.setLambda(1.0);
+  task.addFeature(t);
+  task.addFeature(tu);
+  vpBetaSaturation beta = paperPolicy();
+  size_t i = 0;
+  for (auto _ : state) {
+    const vpHomogeneousMatrix cdMc = kCdMh * ring[i++ % ring.size()].inverse();
+    t.buildFrom(cdMc);
+    tu.buildFrom(cdMc);
+    vpColVector v = beta.twist(task.computeControlLaw());
+    benchmark::DoNotOptimize(v.data);
+  }
+}
+
+BENCHMARK(BM_PBVS_baseline);
+BENCHMARK(BM_PointToPlane_vpServo_5x6);
+BENCHMARK(BM_PointToPlane_direct_5x5);
+
+//! Keeps each benchmark's time per iteration to print the ratios after the table.
+class RatioReporter : public benchmark::ConsoleReporter
+{
+public:
+  void ReportRuns(const std::vector<Run> &runs) override
+  {
+    for (const Run &r : runs)
+      if (r.run_type == Run::RT_Iteration)
+        m_ns[r.benchmark_name()] = r.GetAdjustedRealTime();
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void print() const
+  {
+    const auto base = m_ns.find("BM_PBVS_baseline");
+    if (base == m_ns.end())
+      return;
+    std::cout << "\nper-cycle time as a ratio of ViSP's PBVS cycle (" << std::fixed << std::setprecision(2)
+              << base->second / 1000 << " us, the same run):\n";
+    for (const auto &kv : m_ns)
+      std::cout << "  " << std::left << std::setw(32) << kv.first << std::right << std::setw(8)
+                << kv.second / base->second << "x  (" << kv.second / 1000 << " us)\n";
+  }
+
+private:
+  std::map<std::string, double> m_ns;
+};
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+  benchmark::Initialize(&argc, argv);
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.print();
+  benchmark::Shutdown();
+  return 0;
+}
