@@ -19,6 +19,7 @@ find_package(MPI COMPONENTS C QUIET)
 find_package(VISP REQUIRED COMPONENTS visp_core visp_visual_features visp_vs visp_robot)
 
 include(GNUInstallDirs)
+include(cmake/Rooms.cmake)
 
 # Rooms, in dependency order: app -> sim, vision -> features.
 add_subdirectory(src/features)

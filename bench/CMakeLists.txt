@@ -3,9 +3,4 @@
 # measured in the same run. One folder per room, each with its own CMakeLists.txt.
 find_package(benchmark REQUIRED)
 
-file(GLOB rooms LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(room ${rooms})
-  if(IS_DIRECTORY ${room} AND EXISTS ${room}/CMakeLists.txt)
-    add_subdirectory(${room})
-  endif()
-endforeach()
+p2pvs_add_room_subdirectories()

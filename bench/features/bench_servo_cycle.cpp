@@ -36,7 +36,10 @@ std::vector<vpHomogeneousMatrix> poses()
   return out;
 }
 
-vpBetaSaturation paperPolicy() { return vpBetaSaturation(0.004, 0.05, vpMath::rad(40), 0.001, 0.001); }
+vpBetaSaturation paperPolicy()
+{
+  return vpBetaSaturation(0.004, 0.05, vpMath::rad(40), 0.001, 0.001);
+}
 
 void runPointToPlane(benchmark::State &state, p2pvs::ControlForm form)
 {
@@ -50,8 +53,14 @@ void runPointToPlane(benchmark::State &state, p2pvs::ControlForm form)
   }
 }
 
-void BM_PointToPlane_vpServo_5x6(benchmark::State &state) { runPointToPlane(state, p2pvs::ControlForm::PseudoInverseTool); }
-void BM_PointToPlane_direct_5x5(benchmark::State &state) { runPointToPlane(state, p2pvs::ControlForm::LockedRoll5x5); }
+void BM_PointToPlane_vpServo_5x6(benchmark::State &state)
+{
+  runPointToPlane(state, p2pvs::ControlForm::PseudoInverseTool);
+}
+void BM_PointToPlane_direct_5x5(benchmark::State &state)
+{
+  runPointToPlane(state, p2pvs::ControlForm::LockedRoll5x5);
+}
 
 // ViSP's canonical position-based servo on the same poses: s = (c*tc, theta u of c*Rc), CURRENT, pseudo-inverse.
 void BM_PBVS_baseline(benchmark::State &state)

@@ -39,12 +39,11 @@ std::string boundsText(const Bounds &b)
   return os.str();
 }
 
-
 } // namespace
 
 ConfigNode::ConfigNode(YAML::Node node, std::string file, std::string prefix)
-  : m_node(std::move(node)), m_file(std::move(file)), m_prefix(std::move(prefix)),
-    m_read(std::make_shared<std::set<std::string> >())
+    : m_node(std::move(node)), m_file(std::move(file)), m_prefix(std::move(prefix)),
+      m_read(std::make_shared<std::set<std::string>>())
 {
 }
 
@@ -71,7 +70,10 @@ ConfigNode ConfigNode::loadString(const std::string &text, const std::string &fi
   return ConfigNode(root, file, "");
 }
 
-std::string ConfigNode::path(const std::string &key) const { return m_prefix.empty() ? key : m_prefix + "." + key; }
+std::string ConfigNode::path(const std::string &key) const
+{
+  return m_prefix.empty() ? key : m_prefix + "." + key;
+}
 
 void ConfigNode::fail(const std::string &key, const std::string &expected) const
 {
@@ -106,7 +108,10 @@ std::string ConfigNode::describe(const YAML::Node &n) const
   return "nothing (null)";
 }
 
-bool ConfigNode::has(const std::string &key) const { return static_cast<bool>(lookup(key)); }
+bool ConfigNode::has(const std::string &key) const
+{
+  return static_cast<bool>(lookup(key));
+}
 
 double ConfigNode::getDouble(const std::string &key, std::optional<double> fallback, Bounds bounds,
                              const std::string &unit) const
@@ -182,7 +187,7 @@ std::string ConfigNode::getString(const std::string &key, std::optional<std::str
 }
 
 std::vector<double> ConfigNode::getVector(const std::string &key, size_t size,
-                                          std::optional<std::vector<double> > fallback, const std::string &what) const
+                                          std::optional<std::vector<double>> fallback, const std::string &what) const
 {
   m_read->insert(key);
   const std::string expected =

@@ -55,7 +55,7 @@ public:
                         const std::vector<std::string> &allowed = {}) const;
   //! A sequence of exactly `size` finite numbers.
   std::vector<double> getVector(const std::string &key, size_t size,
-                                std::optional<std::vector<double> > fallback = std::nullopt,
+                                std::optional<std::vector<double>> fallback = std::nullopt,
                                 const std::string &what = "") const;
 
   //! A required mapping.
@@ -87,7 +87,7 @@ private:
   YAML::Node m_node;
   std::string m_file;
   std::string m_prefix;
-  std::shared_ptr<std::set<std::string> > m_read;
+  std::shared_ptr<std::set<std::string>> m_read;
 };
 
 } // namespace p2pvs

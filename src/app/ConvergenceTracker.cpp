@@ -5,7 +5,7 @@ namespace p2pvs
 {
 
 ConvergenceTracker::ConvergenceTracker(std::vector<double> tolerances, double origin)
-  : m_tol(std::move(tolerances)), m_origin(origin), m_enteredAt(m_tol.size())
+    : m_tol(std::move(tolerances)), m_origin(origin), m_enteredAt(m_tol.size())
 {
 }
 
@@ -21,6 +21,9 @@ void ConvergenceTracker::add(double t, double maxAbsError)
   }
 }
 
-std::optional<double> ConvergenceTracker::timeToStayUnder(size_t k) const { return m_enteredAt.at(k); }
+std::optional<double> ConvergenceTracker::timeToStayUnder(size_t k) const
+{
+  return m_enteredAt.at(k);
+}
 
 } // namespace p2pvs

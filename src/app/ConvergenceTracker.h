@@ -23,7 +23,7 @@ public:
 private:
   std::vector<double> m_tol;
   double m_origin;
-  std::vector<std::optional<double> > m_enteredAt; //!< start of the current run of samples under tolerance k
+  std::vector<std::optional<double>> m_enteredAt; //!< start of the current run of samples under tolerance k
 };
 
 } // namespace p2pvs

@@ -16,7 +16,7 @@ namespace
 
 const char *kPoseWhat = "[x, y, z, a, b, c] (m, deg; R = Rz(a) Ry(b) Rx(c))";
 
-vpHomogeneousMatrix readPose(const ConfigNode &node, const std::string &key, std::optional<std::vector<double> > def)
+vpHomogeneousMatrix readPose(const ConfigNode &node, const std::string &key, std::optional<std::vector<double>> def)
 {
   return poseFromKuka(node.getVector(key, 6, def, kPoseWhat));
 }
@@ -83,6 +83,9 @@ ServoConfig loadServoConfig(const ConfigNode &root)
   return c;
 }
 
-ServoConfig loadServoConfigFile(const std::string &path) { return loadServoConfig(ConfigNode::loadFile(path)); }
+ServoConfig loadServoConfigFile(const std::string &path)
+{
+  return loadServoConfig(ConfigNode::loadFile(path));
+}
 
 } // namespace p2pvs

@@ -22,12 +22,12 @@ struct SaturationConfig {
 
 //! Everything `p2pvs servo` needs, checked. Units inside: metres, radians, seconds.
 struct ServoConfig {
-  std::string file;           //!< where it was read from, for messages
-  double duration = 40.0;     //!< s, simulated time of the run
-  double startDelay = 4.0;    //!< s, the robot holds still before the servo starts
-  double tolerance = 1e-4;    //!< m, convergence threshold on max|e|
-  double axisLength = 0.1;    //!< m, L of the feature: p2 = p1 + L z_h
-  unsigned int seed = 1;      //!< for every random effect of the run
+  std::string file;        //!< where it was read from, for messages
+  double duration = 40.0;  //!< s, simulated time of the run
+  double startDelay = 4.0; //!< s, the robot holds still before the servo starts
+  double tolerance = 1e-4; //!< m, convergence threshold on max|e|
+  double axisLength = 0.1; //!< m, L of the feature: p2 = p1 + L z_h
+  unsigned int seed = 1;   //!< for every random effect of the run
 
   ControlForm form = ControlForm::PseudoInverseTool;
   double tau = 0.004;         //!< s, control period

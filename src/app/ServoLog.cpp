@@ -43,8 +43,8 @@ void ServoLog::write(const CycleRecord &r)
     m_out << ",,,,,,";
   for (unsigned int i = 0; i < 6; ++i)
     m_out << ',' << (i < 3 ? r.toolTwist[i] : vpMath::deg(r.toolTwist[i]));
-  m_out << ',' << norm3(r.measuredTwist, 0) << ',' << vpMath::deg(norm3(r.measuredTwist, 3)) << ','
-        << int(r.rejected) << '\n';
+  m_out << ',' << norm3(r.measuredTwist, 0) << ',' << vpMath::deg(norm3(r.measuredTwist, 3)) << ',' << int(r.rejected)
+        << '\n';
 }
 
 void writeSummaryJson(const std::string &path, const ServoSummary &s, const ServoConfig &c)

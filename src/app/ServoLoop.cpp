@@ -37,10 +37,13 @@ std::unique_ptr<SaturationPolicy> makeSaturationPolicy(const ServoConfig &c)
   throw ConfigError(c.file + ": key 'servo.saturation': unknown policy '" + c.saturation.type + "'");
 }
 
-vpHomogeneousMatrix ServoLoop::initialWMt(const ServoConfig &c) { return c.wMh * c.initialCMh.inverse() * c.cMt; }
+vpHomogeneousMatrix ServoLoop::initialWMt(const ServoConfig &c)
+{
+  return c.wMh * c.initialCMh.inverse() * c.cMt;
+}
 
 ServoLoop::ServoLoop(const ServoConfig &config, Robot &robot, HoleSensor &sensor)
-  : m_config(config), m_robot(robot), m_sensor(sensor)
+    : m_config(config), m_robot(robot), m_sensor(sensor)
 {
 }
 

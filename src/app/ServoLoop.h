@@ -21,11 +21,11 @@ namespace p2pvs
 
 //! What happened in one control cycle: the row of log.csv.
 struct CycleRecord {
-  double t = 0;              //!< s from the start of the run
-  bool servoActive = false;  //!< after start_delay
-  bool detected = false;     //!< the cycle had a measurement
-  vpColVector e;             //!< the servo's error (from the measurement), m; zeros without one
-  vpColVector eTrue;         //!< the same distances from the true pose, m
+  double t = 0;             //!< s from the start of the run
+  bool servoActive = false; //!< after start_delay
+  bool detected = false;    //!< the cycle had a measurement
+  vpColVector e;            //!< the servo's error (from the measurement), m; zeros without one
+  vpColVector eTrue;        //!< the same distances from the true pose, m
   vpHomogeneousMatrix cMhTrue;
   vpHomogeneousMatrix cMhMeasured;
   vpColVector toolTwist;     //!< commanded tool twist (m/s, rad/s), tool frame
@@ -37,12 +37,12 @@ struct CycleRecord {
 //! summary.json's content.
 struct ServoSummary {
   bool converged = false;
-  std::optional<double> tConverged;               //!< s after the servo starts, for the config's tolerance
-  std::vector<std::pair<double, std::optional<double> > > tConvergedAt; //!< (tolerance, time) for 1 cm, 1 mm, 0.1 mm
+  std::optional<double> tConverged; //!< s after the servo starts, for the config's tolerance
+  std::vector<std::pair<double, std::optional<double>>> tConvergedAt; //!< (tolerance, time) for 1 cm, 1 mm, 0.1 mm
   double tolerance = 0;
-  double finalErrorMax = 0;   //!< m, true error at the end
-  double maxVNorm = 0;        //!< m/s, commanded
-  double maxWNorm = 0;        //!< rad/s, commanded
+  double finalErrorMax = 0; //!< m, true error at the end
+  double maxVNorm = 0;      //!< m/s, commanded
+  double maxWNorm = 0;      //!< rad/s, commanded
   double maxMeasuredVNorm = 0;
   double maxMeasuredWNorm = 0;
   unsigned int cycles = 0;

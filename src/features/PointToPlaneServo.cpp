@@ -29,7 +29,7 @@ std::optional<ControlForm> controlFormFromString(const std::string &name)
 
 PointToPlaneServo::PointToPlaneServo(ControlForm form, const vpHomogeneousMatrix &cMt, const vpHomogeneousMatrix &cdMh,
                                      double axisLength)
-  : m_form(form), m_cMt(cMt), m_cdMh(cdMh), m_cVt(cMt), m_tVc(cMt.inverse())
+    : m_form(form), m_cMt(cMt), m_cdMh(cdMh), m_cVt(cMt), m_tVc(cMt.inverse())
 {
   m_s.setAxisLength(axisLength);
   m_s.setPlanesFromDesiredPose(cdMh);

@@ -36,7 +36,7 @@ bool scaleAndCap(vpColVector &v, unsigned int first, double gain, double cap)
 } // namespace
 
 vpBetaSaturation::vpBetaSaturation(double tau, double v_max, double w_max, double beta_p, double beta_r)
-  : m_tau(tau), m_vMax(v_max), m_wMax(w_max), m_betaP(beta_p), m_betaR(beta_r)
+    : m_tau(tau), m_vMax(v_max), m_wMax(w_max), m_betaP(beta_p), m_betaR(beta_r)
 {
   requirePositive(tau, "tau");
   requirePositive(v_max, "v_max");

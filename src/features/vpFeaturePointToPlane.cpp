@@ -65,7 +65,10 @@ vpColVector vec3(double x, double y, double z)
   return v;
 }
 
-double dot3(const vpColVector &a, const vpColVector &b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dot3(const vpColVector &a, const vpColVector &b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 vpColVector cross3(const vpColVector &a, const vpColVector &b)
 {
@@ -116,7 +119,10 @@ void vpFeaturePointToPlane::resizeToPairs()
   flags[0] = false;
 }
 
-void vpFeaturePointToPlane::init() { resizeToPairs(); }
+void vpFeaturePointToPlane::init()
+{
+  resizeToPairs();
+}
 
 void vpFeaturePointToPlane::setAxisLength(double L)
 {
@@ -130,10 +136,11 @@ void vpFeaturePointToPlane::setAxisLength(double L)
 }
 
 void vpFeaturePointToPlane::setGeometry(const std::vector<vpColVector> &hPoints, const std::vector<Plane> &planes,
-                                        const std::vector<std::pair<unsigned int, unsigned int> > &pairs)
+                                        const std::vector<std::pair<unsigned int, unsigned int>> &pairs)
 {
   if (pairs.empty() || pairs.size() > 16)
-    fail("the number of (point, plane) pairs must be 1 to 16 (ViSP selects at most 16 components), got " + std::to_string(pairs.size()));
+    fail("the number of (point, plane) pairs must be 1 to 16 (ViSP selects at most 16 components), got " +
+         std::to_string(pairs.size()));
   for (const auto &p : hPoints)
     if (p.size() != 3 || !isFinite(p))
       fail("every point must be a finite 3-vector");
@@ -232,7 +239,10 @@ void vpFeaturePointToPlane::print(unsigned int select) const
   std::cout << std::endl;
 }
 
-vpFeaturePointToPlane *vpFeaturePointToPlane::duplicate() const { return new vpFeaturePointToPlane(*this); }
+vpFeaturePointToPlane *vpFeaturePointToPlane::duplicate() const
+{
+  return new vpFeaturePointToPlane(*this);
+}
 
 vpFeaturePointToPlane::Overlay vpFeaturePointToPlane::overlay(const vpCameraParameters &cam) const
 {
@@ -277,30 +287,31 @@ vpFeaturePointToPlane::Overlay vpFeaturePointToPlane::overlay(const vpCameraPara
 namespace
 {
 const unsigned int kCrossSize = 12;
-}
 
-void vpFeaturePointToPlane::display(const vpCameraParameters &cam, const vpImage<unsigned char> &I,
-                                    const vpColor &color, unsigned int thickness) const
+// vpDisplay draws on the display attached to an image, for either pixel type.
+template <class Image>
+void displayOverlay(const vpFeaturePointToPlane::Overlay &o, const Image &I, const vpColor &color,
+                    unsigned int thickness)
 {
-  const Overlay o = overlay(cam);
   for (const auto &ip : o.points)
     vpDisplay::displayCross(I, ip, kCrossSize, color, thickness);
   for (const auto &l : o.axis)
     vpDisplay::displayLine(I, l.first, l.second, color, thickness);
   for (const auto &l : o.desiredAxis)
     vpDisplay::displayLine(I, l.first, l.second, vpColor::red, thickness);
+}
+} // namespace
+
+void vpFeaturePointToPlane::display(const vpCameraParameters &cam, const vpImage<unsigned char> &I,
+                                    const vpColor &color, unsigned int thickness) const
+{
+  displayOverlay(overlay(cam), I, color, thickness);
 }
 
 void vpFeaturePointToPlane::display(const vpCameraParameters &cam, const vpImage<vpRGBa> &I, const vpColor &color,
                                     unsigned int thickness) const
 {
-  const Overlay o = overlay(cam);
-  for (const auto &ip : o.points)
-    vpDisplay::displayCross(I, ip, kCrossSize, color, thickness);
-  for (const auto &l : o.axis)
-    vpDisplay::displayLine(I, l.first, l.second, color, thickness);
-  for (const auto &l : o.desiredAxis)
-    vpDisplay::displayLine(I, l.first, l.second, vpColor::red, thickness);
+  displayOverlay(overlay(cam), I, color, thickness);
 }
 
 void vpFeaturePointToPlane::draw(const vpCameraParameters &cam, vpImage<vpRGBa> &I, const vpColor &color,

@@ -120,7 +120,8 @@ TEST(ServoConfig, ModesAreAStringOrAMappingWithAType)
 {
   const std::string text = broken("robot: kinematic", "robot: {type: kinematic}");
   EXPECT_EQ(p2pvs::loadServoConfig(ConfigNode::loadString(text, "x")).robot, "kinematic");
-  const std::string minimal = "servo: {}\nposes: {initial_cMh: [0, 0, 1, 0, 0, 0], desired_cMh: [0, 0, 0.5, 0, 0, 0]}\n";
+  const std::string minimal =
+      "servo: {}\nposes: {initial_cMh: [0, 0, 1, 0, 0, 0], desired_cMh: [0, 0, 0.5, 0, 0, 0]}\n";
   const p2pvs::ServoConfig c = p2pvs::loadServoConfig(ConfigNode::loadString(minimal, "minimal"));
   EXPECT_EQ(c.camera, "ideal");
   EXPECT_EQ(c.form, p2pvs::ControlForm::PseudoInverseTool);

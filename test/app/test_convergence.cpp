@@ -44,8 +44,8 @@ Outcome run(const p2pvs::ServoConfig &c)
   const vpHomogeneousMatrix tMhDesired = c.cMt.inverse() * c.desiredCMh;
   o.lateralMm = 1000 * std::hypot(tMh[0][3] - tMhDesired[0][3], tMh[1][3] - tMhDesired[1][3]);
   o.depthMm = 1000 * std::fabs(tMh[2][3] - tMhDesired[2][3]);
-  o.axisDeg = vpMath::deg(std::acos(std::min(1.0, tMh[2][2] * tMhDesired[2][2] + tMh[1][2] * tMhDesired[1][2] +
-                                                      tMh[0][2] * tMhDesired[0][2])));
+  o.axisDeg = vpMath::deg(std::acos(
+      std::min(1.0, tMh[2][2] * tMhDesired[2][2] + tMh[1][2] * tMhDesired[1][2] + tMh[0][2] * tMhDesired[0][2])));
   return o;
 }
 

@@ -9,9 +9,18 @@
 
 namespace
 {
-vpRotationMatrix rz(double a) { return vpRotationMatrix(0, 0, a); }
-vpRotationMatrix ry(double b) { return vpRotationMatrix(0, b, 0); }
-vpRotationMatrix rx(double c) { return vpRotationMatrix(c, 0, 0); }
+vpRotationMatrix rz(double a)
+{
+  return vpRotationMatrix(0, 0, a);
+}
+vpRotationMatrix ry(double b)
+{
+  return vpRotationMatrix(0, b, 0);
+}
+vpRotationMatrix rx(double c)
+{
+  return vpRotationMatrix(c, 0, 0);
+}
 } // namespace
 
 TEST(KukaPose, IsRzRyRxInDegreesAndRoundTrips)

@@ -14,7 +14,10 @@ namespace
 {
 
 // The paper's values (Sec. IV): tau = 4 ms, v_max = 50 mm/s, w_max = 40 deg/s, beta' = 0.001.
-vpBetaSaturation paperPolicy() { return vpBetaSaturation(0.004, 0.05, vpMath::rad(40), 0.001, 0.001); }
+vpBetaSaturation paperPolicy()
+{
+  return vpBetaSaturation(0.004, 0.05, vpMath::rad(40), 0.001, 0.001);
+}
 
 double norm3(const vpColVector &v, unsigned int first)
 {
@@ -79,7 +82,7 @@ TEST(BetaSaturation, IsTheScalingByBetaBelowTheCaps)
   for (int trial = 0; trial < 1000; ++trial) {
     vpColVector raw(6);
     for (unsigned int i = 0; i < 3; ++i) {
-      raw[i] = 0.05 * u(rng); // at most 0.087 m: 0.17 mm after beta'_p, under the 0.2 mm cap
+      raw[i] = 0.05 * u(rng);    // at most 0.087 m: 0.17 mm after beta'_p, under the 0.2 mm cap
       raw[3 + i] = 0.6 * u(rng); // at most 1.04 rad: 0.03 deg after beta'_r, under the 0.16 deg cap
     }
     const vpColVector s = policy.correction(raw);
@@ -94,8 +97,8 @@ TEST(BetaSaturation, CapsTranslationAndRotationSeparately)
 {
   vpBetaSaturation policy = paperPolicy();
   vpColVector raw(6, 0.0);
-  raw[0] = 100.0;   // saturates
-  raw[4] = 1e-3;    // tiny rotation, far below its cap: untouched
+  raw[0] = 100.0; // saturates
+  raw[4] = 1e-3;  // tiny rotation, far below its cap: untouched
   const p2pvs::SaturationResult r = policy.apply(raw);
   EXPECT_TRUE(r.translationCapped);
   EXPECT_FALSE(r.rotationCapped);

@@ -215,7 +215,8 @@ TEST(FeaturePointToPlane, GeneralFormWithAnyPointsPlanesAndPairs)
       }
       planes.push_back({n, o});
     }
-    const std::vector<std::pair<unsigned int, unsigned int> > pairs = {{0, 0}, {3, 2}, {2, 1}, {1, 1}, {3, 0}, {0, 2}, {2, 2}};
+    const std::vector<std::pair<unsigned int, unsigned int>> pairs = {{0, 0}, {3, 2}, {2, 1}, {1, 1},
+                                                                      {3, 0}, {0, 2}, {2, 2}};
     vpFeaturePointToPlane s;
     s.setGeometry(hPoints, planes, pairs);
     const vpHomogeneousMatrix cMh = randomHolePose(rng, 0.4, 1.2, 0.2, M_PI);

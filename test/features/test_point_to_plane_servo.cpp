@@ -39,7 +39,8 @@ TEST(PointToPlaneServo, FormNamesRoundTrip)
 TEST(PointToPlaneServo, EveryFormSolvesTheLinearisedTaskExactly)
 {
   std::mt19937 rng(99);
-  for (ControlForm form : {ControlForm::PseudoInverseTool, ControlForm::PseudoInverseCamera, ControlForm::LockedRoll5x5}) {
+  for (ControlForm form :
+       {ControlForm::PseudoInverseTool, ControlForm::PseudoInverseCamera, ControlForm::LockedRoll5x5}) {
     PointToPlaneServo servo(form, kCMt, kCdMh, 0.1);
     for (int trial = 0; trial < 200; ++trial) {
       const vpHomogeneousMatrix cMh = p2pvs::test::randomHolePose(rng, 0.4, 1.2, 0.2, M_PI / 6);
@@ -68,7 +69,8 @@ TEST(PointToPlaneServo, PseudoInverseToolIsTheMinimumNormSolutionInTheToolFrame)
 TEST(PointToPlaneServo, AFullGaussNewtonStepShrinksASmallErrorQuadratically)
 {
   std::mt19937 rng(17);
-  for (ControlForm form : {ControlForm::PseudoInverseTool, ControlForm::PseudoInverseCamera, ControlForm::LockedRoll5x5}) {
+  for (ControlForm form :
+       {ControlForm::PseudoInverseTool, ControlForm::PseudoInverseCamera, ControlForm::LockedRoll5x5}) {
     PointToPlaneServo servo(form, kCMt, kCdMh);
     for (int trial = 0; trial < 50; ++trial) {
       // 1 cm and 1 degree away from the desired pose.

@@ -16,7 +16,7 @@ namespace p2pvs
 
 //! How the raw correction is solved from the five distances.
 enum class ControlForm {
-  PseudoInverseTool,   //!< vpServo EYEINHAND_L_cVe_eJe with cVe = cVt: c_t = -(L cVt)^+ e, minimum norm in the tool frame
+  PseudoInverseTool, //!< vpServo EYEINHAND_L_cVe_eJe with cVe = cVt: c_t = -(L cVt)^+ e, minimum norm in the tool frame
   PseudoInverseCamera, //!< vpServo EYEINHAND_CAMERA: c_c = -L^+ e, then mapped to the tool frame by tVc
   LockedRoll5x5        //!< the paper's 5x5 form: x = (x, y, z, rot x, rot y) of the tool, rotation about tool z locked
 };

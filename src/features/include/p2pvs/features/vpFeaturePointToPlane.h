@@ -95,7 +95,7 @@ public:
     component of s each (at most 16: ViSP's FEATURE_ALL covers 16 selectors). Normals are normalised.
   */
   void setGeometry(const std::vector<vpColVector> &hPoints, const std::vector<Plane> &planes,
-                   const std::vector<std::pair<unsigned int, unsigned int> > &pairs);
+                   const std::vector<std::pair<unsigned int, unsigned int>> &pairs);
   //! General form: the three coordinate planes of a camera-fixed frame cdMh (the paper's planes).
   void setPlanesFromDesiredPose(const vpHomogeneousMatrix &cdMh);
 
@@ -117,15 +117,15 @@ public:
   //! What display() and draw() show, in pixels: a cross per visible point, p1-p2, and the desired axis beside them.
   struct Overlay {
     std::vector<vpImagePoint> points;
-    std::vector<std::pair<vpImagePoint, vpImagePoint> > axis;        //!< the measured axis p1-p2 (if both visible)
-    std::vector<std::pair<vpImagePoint, vpImagePoint> > desiredAxis; //!< its foot on the desired axis
+    std::vector<std::pair<vpImagePoint, vpImagePoint>> axis;        //!< the measured axis p1-p2 (if both visible)
+    std::vector<std::pair<vpImagePoint, vpImagePoint>> desiredAxis; //!< its foot on the desired axis
   };
   Overlay overlay(const vpCameraParameters &cam) const;
 
   //! The current points in the camera frame (m).
   const std::vector<vpColVector> &getPoints() const { return m_cPoints; }
   const std::vector<Plane> &getPlanes() const { return m_planes; }
-  const std::vector<std::pair<unsigned int, unsigned int> > &getPairs() const { return m_pairs; }
+  const std::vector<std::pair<unsigned int, unsigned int>> &getPairs() const { return m_pairs; }
 
   //! Paper selectors: one per distance, in the order of s.
   static unsigned int selectE11() { return FEATURE_LINE[0]; }
@@ -144,5 +144,5 @@ private:
   std::vector<vpColVector> m_hPoints;
   std::vector<vpColVector> m_cPoints;
   std::vector<Plane> m_planes;
-  std::vector<std::pair<unsigned int, unsigned int> > m_pairs;
+  std::vector<std::pair<unsigned int, unsigned int>> m_pairs;
 };

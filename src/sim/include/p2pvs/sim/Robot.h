@@ -11,9 +11,9 @@ namespace p2pvs
 
 //! What a robot reports after one control cycle.
 struct RobotStepReport {
-  bool ok = true;           //!< false when the robot slowed or stopped for a reason below
-  std::string reason;       //!< empty when ok; otherwise why the correction was not executed as asked
-  double commandScale = 1;  //!< factor applied to the whole correction (1: executed as asked)
+  bool ok = true;          //!< false when the robot slowed or stopped for a reason below
+  std::string reason;      //!< empty when ok; otherwise why the correction was not executed as asked
+  double commandScale = 1; //!< factor applied to the whole correction (1: executed as asked)
 };
 
 /*!
