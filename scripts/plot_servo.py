@@ -80,7 +80,24 @@ def main():
     a2.set_ylabel("tool angular speed [deg/s]")
     finish(fig, a2, out / "speeds.png", "")
 
-    print(f"wrote {out}/errors.png, translations.png, rotations.png, speeds.png")
+    if "acc_norm" in d.dtype.names:
+        fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+        a1.plot(t, d["acc_norm"], label="commanded |dv/dt|")
+        if "a_max" in s:
+            a1.axhline(s["a_max"], color="r", ls="--", lw=1, label="a_max")
+        a1.set_ylabel("tool acceleration [m/s²]")
+        a1.set_yscale("symlog", linthresh=0.1)
+        a1.grid(True, alpha=0.3)
+        a1.legend(loc="best")
+        a1.set_title(f"Tool accelerations (change of the commanded twist per cycle)\n{setup}")
+        a2.plot(t, d["angacc_norm"], label="commanded |dw/dt|")
+        if "alpha_max" in s:
+            a2.axhline(s["alpha_max"], color="r", ls="--", lw=1, label="alpha_max")
+        a2.set_ylabel("angular acceleration [deg/s²]")
+        a2.set_yscale("symlog", linthresh=1.0)
+        finish(fig, a2, out / "accelerations.png", "")
+
+    print(f"wrote {out}/errors.png, translations.png, rotations.png, speeds.png, accelerations.png")
 
 
 if __name__ == "__main__":

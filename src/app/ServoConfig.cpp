@@ -23,11 +23,18 @@ vpHomogeneousMatrix readPose(const ConfigNode &node, const std::string &key, std
 
 SaturationConfig readSaturation(const ConfigNode &servo)
 {
-  const ConfigNode::Mode m = servo.mode("saturation", "beta", {"beta"});
+  const ConfigNode::Mode m = servo.mode("saturation", "beta", {"beta", "acceleration"});
   SaturationConfig s;
   s.type = m.type;
-  s.betaP = m.options->getDouble("beta_p", 0.001, Bounds::positive(), "beta'_p, per cycle");
-  s.betaR = m.options->getDouble("beta_r", 0.001, Bounds::positive(), "beta'_r, per cycle");
+  if (s.type == "beta") {
+    s.betaP = m.options->getDouble("beta_p", 0.001, Bounds::positive(), "beta'_p, per cycle");
+    s.betaR = m.options->getDouble("beta_r", 0.001, Bounds::positive(), "beta'_r, per cycle");
+  } else {
+    s.aMax = m.options->getDouble("a_max", s.aMax, Bounds::positive(), "m/s^2");
+    s.alphaMax = vpMath::rad(m.options->getDouble("alpha_max", 100.0, Bounds::positive(), "deg/s^2"));
+    s.gainT = m.options->getDouble("gain_t", s.gainT, Bounds::positive(), "1/s, K of the linear zone, K tau <= 1");
+    s.gainR = m.options->getDouble("gain_r", s.gainR, Bounds::positive(), "1/s, K of the linear zone, K tau <= 1");
+  }
   m.options->finish();
   return s;
 }

@@ -18,6 +18,11 @@ struct SaturationConfig {
   std::string type = "beta";
   double betaP = 0.001;
   double betaR = 0.001;
+  // type "acceleration" (vpAccelerationSaturation)
+  double aMax = 1.0;        //!< m/s^2
+  double alphaMax = 1.7453; //!< rad/s^2 (100 deg/s^2)
+  double gainT = 10.0;      //!< 1/s
+  double gainR = 10.0;      //!< 1/s
 };
 
 //! Everything `p2pvs servo` needs, checked. Units inside: metres, radians, seconds.

@@ -20,7 +20,7 @@ ServoLog::ServoLog(const std::string &path) : m_out(path), m_path(path)
     throw std::runtime_error(path + ": cannot write the log");
   m_out << "t,e11,e12,e21,e22,e13,x,y,z,a,b,c,v_norm,w_norm,detected,"
            "servo_active,e11_true,e12_true,e21_true,e22_true,e13_true,mx,my,mz,ma,mb,mc,"
-           "vx,vy,vz,wx,wy,wz,v_meas,w_meas,rejected\n";
+           "vx,vy,vz,wx,wy,wz,v_meas,w_meas,rejected,acc_norm,angacc_norm\n";
   m_out << std::setprecision(10);
 }
 
@@ -44,7 +44,7 @@ void ServoLog::write(const CycleRecord &r)
   for (unsigned int i = 0; i < 6; ++i)
     m_out << ',' << (i < 3 ? r.toolTwist[i] : vpMath::deg(r.toolTwist[i]));
   m_out << ',' << norm3(r.measuredTwist, 0) << ',' << vpMath::deg(norm3(r.measuredTwist, 3)) << ',' << int(r.rejected)
-        << '\n';
+        << ',' << norm3(r.toolAcc, 0) << ',' << vpMath::deg(norm3(r.toolAcc, 3)) << '\n';
 }
 
 void writeSummaryJson(const std::string &path, const ServoSummary &s, const ServoConfig &c)
@@ -66,11 +66,22 @@ void writeSummaryJson(const std::string &path, const ServoSummary &s, const Serv
   j["final_error_max"] = s.finalErrorMax;
   j["max_v_norm"] = s.maxVNorm;
   j["max_w_norm"] = vpMath::deg(s.maxWNorm);
+  j["max_acc_norm"] = s.maxAccNorm;
+  j["max_angacc_norm"] = vpMath::deg(s.maxAngAccNorm);
+  if (c.saturation.type == "acceleration") {
+    j["a_max"] = c.saturation.aMax;
+    j["alpha_max"] = vpMath::deg(c.saturation.alphaMax);
+  }
   j["max_measured_v_norm"] = s.maxMeasuredVNorm;
   j["max_measured_w_norm"] = vpMath::deg(s.maxMeasuredWNorm);
   j["v_max"] = c.vMax;
   j["w_max"] = vpMath::deg(c.wMax);
-  j["units"] = {{"t_converged", "s after start_delay"}, {"error", "m"}, {"v", "m/s"}, {"w", "deg/s"}};
+  j["units"] = {{"t_converged", "s after start_delay"},
+                {"error", "m"},
+                {"v", "m/s"},
+                {"w", "deg/s"},
+                {"acc", "m/s^2"},
+                {"angacc", "deg/s^2"}};
   j["cycles"] = s.cycles;
   j["rejected_corrections"] = s.rejectedCorrections;
   j["cycles_without_measurement"] = s.cyclesWithoutMeasurement;

@@ -5,6 +5,7 @@
 
 #include <visp3/core/vpException.h>
 
+#include <p2pvs/features/vpAccelerationSaturation.h>
 #include <p2pvs/features/vpBetaSaturation.h>
 
 #include "ConvergenceTracker.h"
@@ -32,8 +33,15 @@ double norm3(const vpColVector &v, unsigned int first)
 
 std::unique_ptr<SaturationPolicy> makeSaturationPolicy(const ServoConfig &c)
 {
-  if (c.saturation.type == "beta")
-    return std::make_unique<vpBetaSaturation>(c.tau, c.vMax, c.wMax, c.saturation.betaP, c.saturation.betaR);
+  const SaturationConfig &s = c.saturation;
+  if (s.type == "beta")
+    return std::make_unique<vpBetaSaturation>(c.tau, c.vMax, c.wMax, s.betaP, s.betaR);
+  if (s.type == "acceleration") {
+    if (s.gainT * c.tau > 1 || s.gainR * c.tau > 1)
+      throw ConfigError(c.file + ": key 'servo.saturation.gain_t' / 'gain_r': expected K tau <= 1 (K <= " +
+                        std::to_string(1 / c.tau) + " 1/s)");
+    return std::make_unique<vpAccelerationSaturation>(c.tau, c.vMax, c.wMax, s.aMax, s.alphaMax, s.gainT, s.gainR);
+  }
   throw ConfigError(c.file + ": key 'servo.saturation': unknown policy '" + c.saturation.type + "'");
 }
 
@@ -43,7 +51,7 @@ vpHomogeneousMatrix ServoLoop::initialWMt(const ServoConfig &c)
 }
 
 ServoLoop::ServoLoop(const ServoConfig &config, Robot &robot, HoleSensor &sensor)
-    : m_config(config), m_robot(robot), m_sensor(sensor)
+    : m_config(config), m_robot(robot), m_sensor(sensor), m_wMhAt([wMh = config.wMh](double) { return wMh; })
 {
 }
 
@@ -64,11 +72,12 @@ ServoSummary ServoLoop::run(const std::function<void(const CycleRecord &)> &onCy
   const long cycles = std::lround(c.duration / c.tau);
 
   CycleRecord rec;
+  vpColVector previousTwist(6, 0.0);
   for (long k = 0; k <= cycles; ++k) {
     rec.t = k * c.tau;
     rec.servoActive = rec.t >= c.startDelay - 1e-9;
     const vpHomogeneousMatrix wMc = m_robot.wMt() * tMc;
-    rec.cMhTrue = wMc.inverse() * c.wMh;
+    rec.cMhTrue = wMc.inverse() * m_wMhAt(rec.t);
     truth.buildFrom(rec.cMhTrue);
     rec.eTrue = truth.get_s();
 
@@ -88,11 +97,13 @@ ServoSummary ServoLoop::run(const std::function<void(const CycleRecord &)> &onCy
         // A measurement that is not a rigid pose is no measurement: the robot holds still this cycle.
       }
     }
-    if (rec.servoActive && rec.detected) {
-      const SaturationResult r = policy->apply(raw);
+    if (rec.servoActive) {
+      const SaturationResult r = rec.detected ? policy->apply(raw) : policy->brake();
       rec.rejected = r.rejected;
       rec.toolTwist = r.correction / c.tau;
     }
+    rec.toolAcc = (rec.toolTwist - previousTwist) / c.tau;
+    previousTwist = rec.toolTwist;
     if (!rec.detected)
       ++sum.cyclesWithoutMeasurement;
     sum.rejectedCorrections += rec.rejected;
@@ -100,6 +111,8 @@ ServoSummary ServoLoop::run(const std::function<void(const CycleRecord &)> &onCy
     conv.add(rec.t, maxAbs(rec.eTrue));
     sum.maxVNorm = std::max(sum.maxVNorm, norm3(rec.toolTwist, 0));
     sum.maxWNorm = std::max(sum.maxWNorm, norm3(rec.toolTwist, 3));
+    sum.maxAccNorm = std::max(sum.maxAccNorm, norm3(rec.toolAcc, 0));
+    sum.maxAngAccNorm = std::max(sum.maxAngAccNorm, norm3(rec.toolAcc, 3));
     sum.finalErrorMax = maxAbs(rec.eTrue);
 
     rec.robotMessage.clear();

@@ -29,6 +29,7 @@ struct CycleRecord {
   vpHomogeneousMatrix cMhTrue;
   vpHomogeneousMatrix cMhMeasured;
   vpColVector toolTwist;     //!< commanded tool twist (m/s, rad/s), tool frame
+  vpColVector toolAcc;       //!< its change since the previous cycle over tau (m/s^2, rad/s^2)
   vpColVector measuredTwist; //!< tool twist the robot actually made over the previous cycle
   bool rejected = false;     //!< the raw correction was not finite and was replaced by zero
   std::string robotMessage;  //!< the robot's reason when it did not execute as asked
@@ -43,6 +44,8 @@ struct ServoSummary {
   double finalErrorMax = 0; //!< m, true error at the end
   double maxVNorm = 0;      //!< m/s, commanded
   double maxWNorm = 0;      //!< rad/s, commanded
+  double maxAccNorm = 0;    //!< m/s^2, commanded translational acceleration
+  double maxAngAccNorm = 0; //!< rad/s^2, commanded rotational acceleration
   double maxMeasuredVNorm = 0;
   double maxMeasuredWNorm = 0;
   unsigned int cycles = 0;
@@ -65,6 +68,9 @@ public:
   ServoLoop(const ServoConfig &config, Robot &robot, HoleSensor &sensor);
   ServoSummary run(const std::function<void(const CycleRecord &)> &onCycle = {});
 
+  //! The true hole pose over time, for the ground truth (default: the config's static wMh).
+  void setHoleTrajectory(HoleTrajectory wMh) { m_wMhAt = std::move(wMh); }
+
   //! The tool pose that puts the camera at the config's initial_cMh (for building a robot at the start).
   static vpHomogeneousMatrix initialWMt(const ServoConfig &config);
 
@@ -72,6 +78,7 @@ private:
   const ServoConfig &m_config;
   Robot &m_robot;
   HoleSensor &m_sensor;
+  HoleTrajectory m_wMhAt;
 };
 
 } // namespace p2pvs

@@ -4,6 +4,7 @@
 add_library(p2pvs_features
   vpFeaturePointToPlane.cpp
   vpBetaSaturation.cpp
+  vpAccelerationSaturation.cpp
   PointToPlaneServo.cpp
 )
 add_library(p2pvs::p2pvs ALIAS p2pvs_features)

@@ -26,6 +26,13 @@ public:
   virtual ~SaturationPolicy() = default;
 
   virtual SaturationResult apply(const vpColVector &raw) = 0;
+  //! The correction for a cycle without a measurement: zero by default (stop), or a deceleration within limits.
+  virtual SaturationResult brake()
+  {
+    SaturationResult r;
+    r.correction = vpColVector(6, 0.0);
+    return r;
+  }
   virtual void reset() {}
   virtual double tau() const = 0;
 

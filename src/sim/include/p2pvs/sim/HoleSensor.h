@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include <visp3/core/vpHomogeneousMatrix.h>
@@ -26,23 +27,27 @@ public:
   virtual std::string name() const = 0;
 };
 
-//! The true pose every cycle, no rendering: cMh = wMc^-1 wMh.
+//! Where the hole is in the world at time t (a wall that is moved, or a static one).
+using HoleTrajectory = std::function<vpHomogeneousMatrix(double t)>;
+
+//! The true pose every cycle, no rendering: cMh = wMc^-1 wMh(t).
 class IdealHoleSensor : public HoleSensor
 {
 public:
-  explicit IdealHoleSensor(const vpHomogeneousMatrix &wMh) : m_wMh(wMh) {}
+  explicit IdealHoleSensor(const vpHomogeneousMatrix &wMh) : m_wMh([wMh](double) { return wMh; }) {}
+  explicit IdealHoleSensor(HoleTrajectory wMh) : m_wMh(std::move(wMh)) {}
   HoleMeasurement measure(const vpHomogeneousMatrix &wMc, double t) override
   {
     HoleMeasurement m;
     m.found = true;
-    m.cMh = wMc.inverse() * m_wMh;
+    m.cMh = wMc.inverse() * m_wMh(t);
     m.stamp = t;
     return m;
   }
   std::string name() const override { return "ideal"; }
 
 private:
-  vpHomogeneousMatrix m_wMh;
+  HoleTrajectory m_wMh;
 };
 
 } // namespace p2pvs

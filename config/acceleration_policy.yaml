@@ -1,0 +1,32 @@
+# The experiment of Sec. IV with the acceleration-limited policy instead of the paper's beta policy (issue 8).
+# Units: metres, seconds, degrees. Poses are [x, y, z, a, b, c] with R = Rz(a) Ry(b) Rx(c) (KUKA's convention).
+# Every key is listed here with its default; unknown keys are rejected.
+
+duration: 40.0       # s, simulated time of the run (the paper's plots span 40 s)
+start_delay: 4.0     # s, the robot holds still before the servo starts (the paper: 4 s)
+tolerance: 0.0001    # m, "converged" once max|e| stays under this (summary.json: t_converged)
+axis_length: 0.1     # m, L: p2 = p1 + L z_h on the hole axis (the paper's c; it gives no value)
+seed: 1              # seeds every random effect of the run (noise, random starts)
+
+servo:
+  form: pseudo_inverse_tool  # pseudo_inverse_tool: vpServo with cVe = cVt, -(L cVt)^+ e
+                             # pseudo_inverse_camera: vpServo EYEINHAND_CAMERA, then tVc
+                             # locked_roll_5x5: the paper's 5x5 form, rotation about the tool z locked
+  tau: 0.004                 # s, control period (the paper's PLC cycle: 4 ms)
+  v_max: 0.05                # m/s, tool translational speed cap (50 mm/s: 0.2 mm per cycle)
+  w_max: 40.0                # deg/s, tool rotational speed cap (0.16 deg per cycle)
+  saturation:                # the correction policy: "beta" (the paper) or "acceleration" (this file)
+    type: acceleration       # vpAccelerationSaturation: speed and acceleration caps, square-root braking law
+    a_max: 1.0               # m/s^2, tool translational acceleration cap (see README: derived from the KR120)
+    alpha_max: 100.0         # deg/s^2, tool rotational acceleration cap
+    gain_t: 10.0             # 1/s, K of the linear zone near the target (K tau <= 1)
+    gain_r: 10.0             # 1/s, the same for the rotation
+
+poses:
+  initial_cMh: [0.11, 0.005, 0.9, 0, 8, 27]  # the hole seen from the camera at the start (Sec. IV)
+  desired_cMh: [0, 0.15, 0.6, 0, 0, 0]       # ... at the goal: 0.6 m ahead, 0.15 m beside the optical axis
+  cMt: [0, 0.15, 0, 0, 0, 0]                 # the tool in the camera frame: its axis 0.15 m beside the camera's
+  wMh: [0, 0, 0, 0, 0, 0]                    # the hole in the world frame
+
+robot: kinematic     # kinematic: the tool moves exactly as commanded (type: kinematic has no options)
+camera: ideal        # ideal: the true cMh every cycle, no rendering (type: ideal has no options)
