@@ -6,13 +6,18 @@ find_package(nlohmann_json REQUIRED)
 
 add_library(p2pvs_app STATIC
   ConfigNode.cpp
+  Campaign.cpp
+  CampaignCommand.cpp
   ConvergenceTracker.cpp
   KukaPose.cpp
   Plots.cpp
+  Progress.cpp
+  RunSetup.cpp
   ServoCommand.cpp
   ServoConfig.cpp
   ServoLog.cpp
   ServoLoop.cpp
+  Viewpoint.cpp
 )
 target_include_directories(p2pvs_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(p2pvs_app PUBLIC p2pvs_features p2pvs_sim yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json)
@@ -24,4 +29,4 @@ target_compile_options(p2pvs_app PRIVATE -Wall -Wextra)
 add_executable(p2pvs main.cpp)
 target_link_libraries(p2pvs PRIVATE p2pvs_app)
 install(TARGETS p2pvs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_servo.py DESTINATION ${CMAKE_INSTALL_DATADIR}/p2pvs)
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_servo.py ${PROJECT_SOURCE_DIR}/scripts/plot_campaign.py DESTINATION ${CMAKE_INSTALL_DATADIR}/p2pvs)

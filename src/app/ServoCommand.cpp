@@ -7,10 +7,8 @@
 
 #include <visp3/core/vpMath.h>
 
-#include <p2pvs/sim/HoleSensor.h>
-#include <p2pvs/sim/KinematicRobot.h>
-
 #include "Plots.h"
+#include "RunSetup.h"
 #include "ServoLog.h"
 #include "ServoLoop.h"
 
@@ -25,20 +23,6 @@ struct ServoOptions {
   std::string out;
   bool noPlots = false;
 };
-
-std::unique_ptr<Robot> makeRobot(const ServoConfig &c)
-{
-  if (c.robot == "kinematic")
-    return std::make_unique<KinematicRobot>(ServoLoop::initialWMt(c));
-  throw ConfigError(c.file + ": key 'robot': '" + c.robot + "' is not available in this build");
-}
-
-std::unique_ptr<HoleSensor> makeSensor(const ServoConfig &c)
-{
-  if (c.camera == "ideal")
-    return std::make_unique<IdealHoleSensor>(c.wMh);
-  throw ConfigError(c.file + ": key 'camera': '" + c.camera + "' is not available in this build");
-}
 
 void printSummary(const ServoSummary &s, const ServoConfig &c)
 {

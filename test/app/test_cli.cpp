@@ -93,3 +93,33 @@ TEST(Cli, ServoWritesTheLogTheSummaryAndThePlots)
   EXPECT_TRUE(s["converged"].get<bool>());
   fs::remove_all(d);
 }
+
+TEST(Cli, CampaignShardsMergeIntoTheFullCampaign)
+{
+  const fs::path d = tempDir("campaign");
+  const fs::path cfg = d / "c.yaml";
+  {
+    std::ifstream in("config/paper_experiment.yaml");
+    std::ofstream out(cfg);
+    out << in.rdbuf() << "\ncampaign: {runs: 6, seed: 77}\n";
+  }
+  const std::string base = "campaign " + cfg.string() + " --no-plots --threads 1 ";
+  ASSERT_EQ(p2pvs(base + "--out " + (d / "full").string()).code, 0);
+  ASSERT_EQ(p2pvs(base + "--shard 1/2 --out " + (d / "s1").string()).code, 0);
+  ASSERT_EQ(p2pvs(base + "--shard 2/2 --out " + (d / "s2").string()).code, 0);
+  const CliRun m = p2pvs("merge " + cfg.string() + " " + (d / "s1").string() + " " + (d / "s2").string() +
+                         " --no-plots --out " + (d / "merged").string());
+  ASSERT_EQ(m.code, 0) << m.output;
+  auto slurp = [](const fs::path &p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(slurp(d / "full" / "runs.csv"), slurp(d / "merged" / "runs.csv"));
+  // The same shard twice is refused.
+  EXPECT_NE(p2pvs("merge " + cfg.string() + " " + (d / "s1").string() + " " + (d / "s1").string() + " --out " +
+                  (d / "bad").string())
+                .code,
+            0);
+  EXPECT_NE(p2pvs(base + "--shard 3/2 --out " + (d / "x").string()).code, 0);
+  fs::remove_all(d);
+}

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <array>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ServoConfig.h"
+#include "ServoLoop.h"
+#include "Viewpoint.h"
+
+namespace p2pvs
+{
+
+//! The `campaign` section of a servo config: how random starts are drawn. Angles in radians inside.
+struct CampaignConfig {
+  int runs = 100;
+  unsigned int seed = 1000;              //!< run i uses seed + i, whatever the shard or thread
+  std::array<double, 2> d = {0.3, 1.2};  //!< m, camera-to-hole distance along z_h
+  std::array<double, 2> l = {0.0, 0.45}; //!< m, along x_h
+  std::array<double, 2> theta = {-0.17453292519943295, 0.17453292519943295}; //!< about the camera's y
+  std::array<double, 2> phi = {-0.17453292519943295, 0.17453292519943295};   //!< about the camera's x
+  int threads = 0;                                                           //!< 0: every core
+};
+
+//! Reads the optional `campaign` mapping (defaults: the paper's scan region, Sec. III-B).
+CampaignConfig loadCampaignConfig(const ConfigNode &root);
+
+//! One row of runs.csv.
+struct CampaignRow {
+  int index = 0;
+  unsigned int seed = 0;
+  Viewpoint start;
+  std::string status;
+  bool converged = false;
+  std::optional<double> tConverged; //!< s after the servo starts
+  double finalErrorMax = 0;         //!< m
+  double maxVNorm = 0;              //!< m/s
+  double maxWNorm = 0;              //!< deg/s
+  double maxAccNorm = 0;            //!< m/s^2
+  double maxAngAccNorm = 0;         //!< deg/s^2
+  int limitViolations = 0;          //!< cycles whose command was over a speed (or acceleration) cap
+};
+
+//! The start of run `index`: drawn from its own seed only.
+Viewpoint drawStart(const CampaignConfig &campaign, int index);
+
+//! Runs one seeded servo run; `onCycle` sees every cycle (a replay writes its log from it).
+CampaignRow runCampaignRun(const ServoConfig &servo, const CampaignConfig &campaign, int index,
+                           const std::function<void(const CycleRecord &)> &onCycle = {},
+                           ServoSummary *summary = nullptr);
+
+//! Runs [first, last) on a pool of threads; `progress(done, total)` is called from the pool, serialised.
+std::vector<CampaignRow> runCampaignRange(const ServoConfig &servo, const CampaignConfig &campaign, int first, int last,
+                                          int threads, const std::function<void(int, int)> &progress = {});
+
+void writeRunsCsv(const std::string &path, const std::vector<CampaignRow> &rows);
+std::vector<CampaignRow> readRunsCsv(const std::string &path);
+
+//! summary.json: success rate with its 95% Wilson interval, convergence-time percentiles, the worst runs' seeds.
+nlohmann::json summarizeCampaign(const std::vector<CampaignRow> &rows, const ServoConfig &servo,
+                                 const CampaignConfig &campaign);
+
+//! The K-th of N contiguous slices of [0, runs): [first, last). K counts from 1.
+std::pair<int, int> shardRange(int runs, int k, int n);
+
+} // namespace p2pvs

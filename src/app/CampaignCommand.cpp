@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "CampaignCommand.h"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "Campaign.h"
+#include "Plots.h"
+#include "Progress.h"
+#include "ServoLog.h"
+
+namespace fs = std::filesystem;
+
+namespace p2pvs
+{
+
+namespace
+{
+
+struct CampaignOptions {
+  std::string config;
+  std::string out;
+  int runs = 0;
+  int threads = -1;
+  std::string shard;
+  int replay = -1;
+  bool noPlots = false;
+};
+
+struct Loaded {
+  ServoConfig servo;
+  CampaignConfig campaign;
+};
+
+Loaded load(const std::string &path)
+{
+  const ConfigNode root = ConfigNode::loadFile(path);
+  Loaded l;
+  l.campaign = loadCampaignConfig(root);
+  l.servo = loadServoConfig(root);
+  return l;
+}
+
+std::pair<int, int> parseShard(const std::string &text)
+{
+  const size_t slash = text.find('/');
+  try {
+    if (slash == std::string::npos)
+      throw std::invalid_argument("");
+    return {std::stoi(text.substr(0, slash)), std::stoi(text.substr(slash + 1))};
+  } catch (const std::exception &) {
+    throw CLI::ValidationError("--shard", "expected K/N with whole numbers, e.g. 3/8, got '" + text + "'");
+  }
+}
+
+void writeSummary(const fs::path &dir, const nlohmann::json &j)
+{
+  std::ofstream out(dir / "summary.json");
+  out << j.dump(2) << '\n';
+}
+
+int replay(const Loaded &l, const CampaignOptions &o)
+{
+  fs::create_directories(o.out);
+  CampaignRow row;
+  ServoSummary s;
+  {
+    ServoLog log((fs::path(o.out) / "log.csv").string());
+    row = runCampaignRun(
+        l.servo, l.campaign, o.replay, [&log](const CycleRecord &r) { log.write(r); }, &s);
+  }
+  writeRunsCsv((fs::path(o.out) / "runs.csv").string(), {row});
+  std::cout << "run " << row.index << " (seed " << row.seed << "): " << row.status << ", "
+            << (row.converged ? "converged" : "NOT converged") << ", final max|e| " << row.finalErrorMax << " m\n";
+  writeSummaryJson((fs::path(o.out) / "summary.json").string(), s, l.servo);
+  if (!o.noPlots && runPlotScript("plot_servo.py", o.out) != 0)
+    return 3;
+  return 0;
+}
+
+int runCampaign(const CampaignOptions &o)
+{
+  Loaded l = load(o.config);
+  if (o.runs > 0)
+    l.campaign.runs = o.runs;
+  if (o.replay >= 0)
+    return replay(l, o);
+  int first = 0, last = l.campaign.runs;
+  if (!o.shard.empty()) {
+    const auto [k, n] = parseShard(o.shard);
+    std::tie(first, last) = shardRange(l.campaign.runs, k, n);
+  }
+  const int threads = o.threads >= 0 ? o.threads : l.campaign.threads;
+  fs::create_directories(o.out);
+  Progress progress("campaign", last - first);
+  const std::vector<CampaignRow> rows = runCampaignRange(l.servo, l.campaign, first, last, threads,
+                                                         [&progress](int done, int) { progress.update(done); });
+  progress.finish();
+  writeRunsCsv((fs::path(o.out) / "runs.csv").string(), rows);
+  nlohmann::json j = summarizeCampaign(rows, l.servo, l.campaign);
+  j["config"] = o.config;
+  j["campaign_runs"] = l.campaign.runs;
+  j["shard"] = o.shard.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.shard);
+  j["indices"] = {first, last};
+  writeSummary(o.out, j);
+  std::cout << "runs " << first << ".." << last - 1 << ": " << j["converged"] << "/" << j["runs"]
+            << " converged (95% CI " << j["success_rate_ci95"][0] << " to " << j["success_rate_ci95"][1] << "), "
+            << j["limit_violations"] << " limit violations; wrote " << o.out << "/runs.csv, summary.json\n";
+  if (!o.noPlots && runPlotScript("plot_campaign.py", o.out) != 0)
+    return 3;
+  return 0;
+}
+
+struct MergeOptions {
+  std::string config;
+  std::vector<std::string> shards;
+  std::string out;
+  bool noPlots = false;
+};
+
+int runMerge(const MergeOptions &o)
+{
+  const Loaded l = load(o.config);
+  std::map<int, CampaignRow> byIndex;
+  for (const std::string &dir : o.shards) {
+    for (const CampaignRow &r : readRunsCsv((fs::path(dir) / "runs.csv").string())) {
+      if (r.seed != l.campaign.seed + static_cast<unsigned int>(r.index))
+        throw std::runtime_error(dir + "/runs.csv: run " + std::to_string(r.index) + " has seed " +
+                                 std::to_string(r.seed) + ", not that of " + o.config + "'s campaign");
+      if (!byIndex.emplace(r.index, r).second)
+        throw std::runtime_error(dir + "/runs.csv: run " + std::to_string(r.index) + " is in two shards");
+    }
+  }
+  std::vector<CampaignRow> rows;
+  for (auto &kv : byIndex)
+    rows.push_back(kv.second);
+  fs::create_directories(o.out);
+  writeRunsCsv((fs::path(o.out) / "runs.csv").string(), rows);
+  nlohmann::json j = summarizeCampaign(rows, l.servo, l.campaign);
+  j["config"] = o.config;
+  j["merged_from"] = o.shards;
+  writeSummary(o.out, j);
+  std::cout << "merged " << rows.size() << " runs from " << o.shards.size() << " shards into " << o.out << "\n";
+  if (!o.noPlots && runPlotScript("plot_campaign.py", o.out) != 0)
+    return 3;
+  return 0;
+}
+
+} // namespace
+
+void addCampaignCommands(CLI::App &app)
+{
+  auto o = std::make_shared<CampaignOptions>();
+  CLI::App *sub = app.add_subcommand("campaign", "Seeded servo runs from random starts (the config's 'campaign' "
+                                                 "section), on every core");
+  sub->add_option("config", o->config, "Servo config (YAML) with an optional 'campaign' section")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--out", o->out, "Output folder for runs.csv, summary.json and the histograms")->required();
+  sub->add_option("--runs", o->runs, "Number of runs (default: campaign.runs)")->check(CLI::PositiveNumber);
+  sub->add_option("--threads", o->threads, "Worker threads (0: every core; default: campaign.threads)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--shard", o->shard, "Run only the K-th of N contiguous slices, e.g. 3/8 (same seeds)");
+  sub->add_option("--replay", o->replay, "Run only run INDEX, with its full log.csv and plots")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--no-plots", o->noPlots, "Skip the PNG plots");
+  sub->callback([o]() { throw CLI::RuntimeError(runCampaign(*o)); });
+
+  auto m = std::make_shared<MergeOptions>();
+  CLI::App *merge = app.add_subcommand("merge", "Join the outputs of campaign shards (--shard K/N) into one");
+  merge->add_option("config", m->config, "The campaign's config")->required()->check(CLI::ExistingFile);
+  merge->add_option("shards", m->shards, "Shard output folders")->required()->check(CLI::ExistingDirectory);
+  merge->add_option("--out", m->out, "Output folder")->required();
+  merge->add_flag("--no-plots", m->noPlots, "Skip the PNG plots");
+  merge->callback([m]() { throw CLI::RuntimeError(runMerge(*m)); });
+}
+
+} // namespace p2pvs

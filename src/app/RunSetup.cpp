@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "RunSetup.h"
+
+#include <p2pvs/sim/KinematicRobot.h>
+
+#include "ServoLoop.h"
+
+namespace p2pvs
+{
+
+std::unique_ptr<Robot> makeRobot(const ServoConfig &c)
+{
+  if (c.robot == "kinematic")
+    return std::make_unique<KinematicRobot>(ServoLoop::initialWMt(c));
+  throw ConfigError(c.file + ": key 'robot': '" + c.robot + "' is not available in this build");
+}
+
+std::unique_ptr<HoleSensor> makeSensor(const ServoConfig &c)
+{
+  if (c.camera == "ideal")
+    return std::make_unique<IdealHoleSensor>(c.wMh);
+  throw ConfigError(c.file + ": key 'camera': '" + c.camera + "' is not available in this build");
+}
+
+} // namespace p2pvs

@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Issue 7: campaigns of seeded servo runs, sharded and merged, replayed alone.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include <visp3/core/vpMath.h>
+
+#include "Campaign.h"
+
+namespace fs = std::filesystem;
+
+namespace
+{
+
+struct CampaignSetup {
+  p2pvs::ServoConfig servo;
+  p2pvs::CampaignConfig campaign;
+};
+
+CampaignSetup paperCampaign(double duration)
+{
+  const p2pvs::ConfigNode root = p2pvs::ConfigNode::loadFile("config/paper_experiment.yaml");
+  CampaignSetup s{p2pvs::loadServoConfig(root), p2pvs::loadCampaignConfig(root)};
+  s.servo.duration = duration;
+  return s;
+}
+
+void expectSameRow(const p2pvs::CampaignRow &a, const p2pvs::CampaignRow &b)
+{
+  EXPECT_EQ(a.index, b.index);
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.start.d, b.start.d);
+  EXPECT_EQ(a.start.theta, b.start.theta);
+  EXPECT_EQ(a.converged, b.converged);
+  EXPECT_EQ(a.tConverged, b.tConverged);
+  EXPECT_EQ(a.finalErrorMax, b.finalErrorMax);
+  EXPECT_EQ(a.maxVNorm, b.maxVNorm);
+}
+
+} // namespace
+
+TEST(Campaign, TwoHundredIdealRunsAllConvergeWithoutALimitViolation)
+{
+  const CampaignSetup s = paperCampaign(60.0); // the beta law needs up to about 45 s from the far corner of the region
+  const std::vector<p2pvs::CampaignRow> rows = p2pvs::runCampaignRange(s.servo, s.campaign, 0, 200, 0);
+  ASSERT_EQ(rows.size(), 200u);
+  int converged = 0, violations = 0;
+  for (const auto &r : rows) {
+    converged += r.converged;
+    violations += r.limitViolations;
+    EXPECT_TRUE(r.converged) << "index " << r.index << ": " << r.status << ", final " << r.finalErrorMax;
+    // Starts come from the paper's scan region.
+    EXPECT_GE(r.start.d, 0.3);
+    EXPECT_LE(r.start.d, 1.2);
+    EXPECT_LE(std::fabs(r.start.theta), vpMath::rad(10) + 1e-12);
+  }
+  EXPECT_EQ(converged, 200);
+  EXPECT_EQ(violations, 0);
+  const nlohmann::json j = p2pvs::summarizeCampaign(rows, s.servo, s.campaign);
+  EXPECT_EQ(j["success_rate"].get<double>(), 1.0);
+  // Wilson's interval for 200/200 at 95%: its lower end is n / (n + z^2).
+  EXPECT_NEAR(j["success_rate_ci95"][0].get<double>(), 200 / (200 + 1.959963984540054 * 1.959963984540054), 1e-12);
+}
+
+TEST(Campaign, TheSameSeedGivesTheSameRowInAFullRunAShardedRunAndAReplay)
+{
+  const CampaignSetup s = paperCampaign(20.0);
+  const int runs = 10;
+  const std::vector<p2pvs::CampaignRow> full = p2pvs::runCampaignRange(s.servo, s.campaign, 0, runs, 2);
+  std::vector<p2pvs::CampaignRow> sharded;
+  for (int k = 1; k <= 3; ++k) {
+    const auto [first, last] = p2pvs::shardRange(runs, k, 3);
+    for (const auto &r : p2pvs::runCampaignRange(s.servo, s.campaign, first, last, 1))
+      sharded.push_back(r);
+  }
+  ASSERT_EQ(sharded.size(), full.size());
+  for (int i = 0; i < runs; ++i)
+    expectSameRow(full[i], sharded[i]);
+  expectSameRow(full[7], p2pvs::runCampaignRun(s.servo, s.campaign, 7));
+}
+
+TEST(Campaign, RunsCsvRoundTripsAndShardsCoverEveryRunOnce)
+{
+  const CampaignSetup s = paperCampaign(10.0);
+  const std::vector<p2pvs::CampaignRow> rows = p2pvs::runCampaignRange(s.servo, s.campaign, 3, 6, 1);
+  const fs::path f = fs::temp_directory_path() / ("p2pvs_runs_" + std::to_string(getpid()) + ".csv");
+  p2pvs::writeRunsCsv(f.string(), rows);
+  const std::vector<p2pvs::CampaignRow> back = p2pvs::readRunsCsv(f.string());
+  fs::remove(f);
+  ASSERT_EQ(back.size(), rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(back[i].index, rows[i].index);
+    EXPECT_NEAR(back[i].finalErrorMax, rows[i].finalErrorMax, 1e-12 * std::max(1.0, rows[i].finalErrorMax));
+    EXPECT_NEAR(back[i].start.theta, rows[i].start.theta, 1e-12);
+  }
+  for (int runs : {1, 7, 100, 1001})
+    for (int n : {1, 3, 8}) {
+      int covered = 0, expectedFirst = 0;
+      for (int k = 1; k <= n; ++k) {
+        const auto [first, last] = p2pvs::shardRange(runs, k, n);
+        EXPECT_EQ(first, expectedFirst);
+        covered += last - first;
+        expectedFirst = last;
+      }
+      EXPECT_EQ(covered, runs);
+    }
+  EXPECT_THROW(p2pvs::shardRange(10, 4, 3), std::invalid_argument);
+}
