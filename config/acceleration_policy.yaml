@@ -22,6 +22,14 @@ servo:
     gain_t: 10.0             # 1/s, K of the linear zone near the target (K tau <= 1)
     gain_r: 10.0             # 1/s, the same for the rotation
 
+measurement:           # how the hole's measurements are used (camera frames are held between frames)
+  max_age: 0.1         # s, a held measurement older than this is no measurement
+  stop_time: 0.2       # s, after losing the hole the tool ramps its last command down to rest within this
+  timeout: 5.0         # s, lost for this long ends the run (summary.json: status "lost")
+  jump_translation: 0.02  # m, a new hole position this far from the held one is an outlier...
+  jump_axis: 5.0       # deg, ... or a hole axis turned this much (the roll about the axis is free)
+  accept_after: 5      # that many outliers in a row are taken as the hole having really moved
+
 poses:
   initial_cMh: [0.11, 0.005, 0.9, 0, 8, 27]  # the hole seen from the camera at the start (Sec. IV)
   desired_cMh: [0, 0.15, 0.6, 0, 0, 0]       # ... at the goal: 0.6 m ahead, 0.15 m beside the optical axis

@@ -10,6 +10,7 @@ add_library(p2pvs_app STATIC
   CampaignCommand.cpp
   ConvergenceTracker.cpp
   KukaPose.cpp
+  MeasurementTracker.cpp
   Plots.cpp
   Progress.cpp
   RunSetup.cpp

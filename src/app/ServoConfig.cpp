@@ -64,6 +64,18 @@ ServoConfig loadServoConfig(const ConfigNode &root)
   c.saturation = readSaturation(servo);
   servo.finish();
 
+  const ConfigNode meas = root.childOrEmpty("measurement");
+  MeasurementSettings &m = c.measurement;
+  m.stopTime = meas.getDouble("stop_time", m.stopTime, Bounds::positive(), "s");
+  m.timeout = meas.getDouble("timeout", m.timeout, Bounds::positive(), "s");
+  m.maxAge = meas.getDouble("max_age", m.maxAge, Bounds::positive(), "s");
+  m.jumpTranslation = meas.getDouble("jump_translation", m.jumpTranslation, Bounds::positive(), "m");
+  m.jumpAxis = vpMath::rad(meas.getDouble("jump_axis", vpMath::deg(m.jumpAxis), Bounds{0, 180, true}, "deg"));
+  m.acceptAfter = meas.getInt("accept_after", m.acceptAfter, Bounds::positive());
+  if (m.timeout < m.stopTime)
+    meas.fail("timeout", "a timeout no shorter than stop_time (" + std::to_string(m.stopTime) + " s)");
+  meas.finish();
+
   const ConfigNode poses = root.child("poses");
   c.initialCMh = readPose(poses, "initial_cMh", std::nullopt);
   c.desiredCMh = readPose(poses, "desired_cMh", std::nullopt);

@@ -9,6 +9,7 @@
 #include <p2pvs/features/PointToPlaneServo.h>
 
 #include "ConfigNode.h"
+#include "MeasurementTracker.h"
 
 namespace p2pvs
 {
@@ -39,6 +40,7 @@ struct ServoConfig {
   double vMax = 0.05;         //!< m/s, tool translational speed cap
   double wMax = 0.6981317008; //!< rad/s, tool rotational speed cap (40 deg/s)
   SaturationConfig saturation;
+  MeasurementSettings measurement;
 
   vpHomogeneousMatrix initialCMh; //!< hole seen from the camera at the start
   vpHomogeneousMatrix desiredCMh; //!< hole seen from the camera at the goal

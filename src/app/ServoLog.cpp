@@ -20,7 +20,7 @@ ServoLog::ServoLog(const std::string &path) : m_out(path), m_path(path)
     throw std::runtime_error(path + ": cannot write the log");
   m_out << "t,e11,e12,e21,e22,e13,x,y,z,a,b,c,v_norm,w_norm,detected,"
            "servo_active,e11_true,e12_true,e21_true,e22_true,e13_true,mx,my,mz,ma,mb,mc,"
-           "vx,vy,vz,wx,wy,wz,v_meas,w_meas,rejected,acc_norm,angacc_norm\n";
+           "vx,vy,vz,wx,wy,wz,v_meas,w_meas,rejected,acc_norm,angacc_norm,age,fresh,outlier,lost\n";
   m_out << std::setprecision(10);
 }
 
@@ -44,7 +44,8 @@ void ServoLog::write(const CycleRecord &r)
   for (unsigned int i = 0; i < 6; ++i)
     m_out << ',' << (i < 3 ? r.toolTwist[i] : vpMath::deg(r.toolTwist[i]));
   m_out << ',' << norm3(r.measuredTwist, 0) << ',' << vpMath::deg(norm3(r.measuredTwist, 3)) << ',' << int(r.rejected)
-        << ',' << norm3(r.toolAcc, 0) << ',' << vpMath::deg(norm3(r.toolAcc, 3)) << '\n';
+        << ',' << norm3(r.toolAcc, 0) << ',' << vpMath::deg(norm3(r.toolAcc, 3)) << ',' << r.measurementAge << ','
+        << int(r.fresh) << ',' << int(r.outlier) << ',' << int(r.lost) << '\n';
 }
 
 void writeSummaryJson(const std::string &path, const ServoSummary &s, const ServoConfig &c)
@@ -85,6 +86,7 @@ void writeSummaryJson(const std::string &path, const ServoSummary &s, const Serv
   j["cycles"] = s.cycles;
   j["rejected_corrections"] = s.rejectedCorrections;
   j["cycles_without_measurement"] = s.cyclesWithoutMeasurement;
+  j["outliers_rejected"] = s.outliers;
   j["form"] = toString(c.form);
   j["saturation"] = c.saturation.type;
   j["robot"] = c.robot;

@@ -9,6 +9,7 @@
 #include <p2pvs/features/vpBetaSaturation.h>
 
 #include "ConvergenceTracker.h"
+#include "MeasurementTracker.h"
 
 namespace p2pvs
 {
@@ -72,7 +73,10 @@ ServoSummary ServoLoop::run(const std::function<void(const CycleRecord &)> &onCy
   const long cycles = std::lround(c.duration / c.tau);
 
   CycleRecord rec;
-  vpColVector previousTwist(6, 0.0);
+  vpColVector previousTwist(6, 0.0), twistAtLoss(6, 0.0);
+  MeasurementTracker tracker(c.measurement);
+  double lostSince = -1; // s; negative while the hole is seen
+  bool lastCycle = false;
   for (long k = 0; k <= cycles; ++k) {
     rec.t = k * c.tau;
     rec.servoActive = rec.t >= c.startDelay - 1e-9;
@@ -83,24 +87,44 @@ ServoSummary ServoLoop::run(const std::function<void(const CycleRecord &)> &onCy
 
     rec.detected = false;
     rec.rejected = false;
+    rec.lost = false;
     rec.e = vpColVector(rec.eTrue.size(), 0.0);
     rec.toolTwist = vpColVector(6, 0.0);
-    const HoleMeasurement m = m_sensor.measure(wMc, rec.t);
+    const MeasurementTracker::State ms = tracker.update(m_sensor.measure(wMc, rec.t), wMc, rec.t);
+    rec.measurementAge = ms.age;
+    rec.fresh = ms.fresh;
+    rec.outlier = ms.outlier;
+    sum.outliers += ms.outlier;
     vpColVector raw;
-    if (m.found) {
+    if (ms.valid) {
       try {
-        raw = servo.rawToolCorrection(m.cMh);
+        raw = servo.rawToolCorrection(ms.cMh);
         rec.e = servo.error();
-        rec.cMhMeasured = m.cMh;
+        rec.cMhMeasured = ms.cMh;
         rec.detected = true;
       } catch (const vpException &) {
-        // A measurement that is not a rigid pose is no measurement: the robot holds still this cycle.
+        // A measurement that is not a rigid pose is no measurement.
       }
     }
-    if (rec.servoActive) {
-      const SaturationResult r = rec.detected ? policy->apply(raw) : policy->brake();
+    if (rec.servoActive && rec.detected) {
+      lostSince = -1;
+      const SaturationResult r = policy->apply(raw);
       rec.rejected = r.rejected;
       rec.toolTwist = r.correction / c.tau;
+    } else if (rec.servoActive) {
+      // Lost: ramp the last command down to rest within stop_time, never steering by what is no longer seen.
+      if (lostSince < 0) {
+        lostSince = rec.t;
+        twistAtLoss = previousTwist;
+      }
+      const double ramp = std::max(0.0, 1.0 - (rec.t - lostSince) / c.measurement.stopTime);
+      rec.toolTwist = twistAtLoss * ramp;
+      policy->hold(rec.toolTwist);
+      rec.lost = true;
+      if (rec.t - lostSince >= c.measurement.timeout) {
+        sum.status = "lost";
+        lastCycle = true;
+      }
     }
     rec.toolAcc = (rec.toolTwist - previousTwist) / c.tau;
     previousTwist = rec.toolTwist;
@@ -116,7 +140,7 @@ ServoSummary ServoLoop::run(const std::function<void(const CycleRecord &)> &onCy
     sum.finalErrorMax = maxAbs(rec.eTrue);
 
     rec.robotMessage.clear();
-    if (k < cycles) {
+    if (k < cycles && !lastCycle) {
       const RobotStepReport report = m_robot.step(rec.toolTwist, c.tau);
       if (!report.ok)
         rec.robotMessage = report.reason;
@@ -129,6 +153,8 @@ ServoSummary ServoLoop::run(const std::function<void(const CycleRecord &)> &onCy
     ++sum.cycles;
     if (onCycle)
       onCycle(rec);
+    if (lastCycle)
+      break;
   }
   for (size_t k = 0; k < 3; ++k)
     sum.tConvergedAt.push_back({conv.tolerances()[k], conv.timeToStayUnder(k)});

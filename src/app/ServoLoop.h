@@ -28,11 +28,15 @@ struct CycleRecord {
   vpColVector eTrue;        //!< the same distances from the true pose, m
   vpHomogeneousMatrix cMhTrue;
   vpHomogeneousMatrix cMhMeasured;
-  vpColVector toolTwist;     //!< commanded tool twist (m/s, rad/s), tool frame
-  vpColVector toolAcc;       //!< its change since the previous cycle over tau (m/s^2, rad/s^2)
-  vpColVector measuredTwist; //!< tool twist the robot actually made over the previous cycle
-  bool rejected = false;     //!< the raw correction was not finite and was replaced by zero
-  std::string robotMessage;  //!< the robot's reason when it did not execute as asked
+  vpColVector toolTwist;      //!< commanded tool twist (m/s, rad/s), tool frame
+  vpColVector toolAcc;        //!< its change since the previous cycle over tau (m/s^2, rad/s^2)
+  vpColVector measuredTwist;  //!< tool twist the robot actually made over the previous cycle
+  bool rejected = false;      //!< the raw correction was not finite and was replaced by zero
+  double measurementAge = -1; //!< s since the frame behind the measurement used (-1: none yet)
+  bool fresh = false;         //!< a new frame arrived this cycle
+  bool outlier = false;       //!< that frame was rejected as a pose jump
+  bool lost = false;          //!< no usable measurement: the tool decelerates or rests
+  std::string robotMessage;   //!< the robot's reason when it did not execute as asked
 };
 
 //! summary.json's content.
@@ -51,6 +55,7 @@ struct ServoSummary {
   unsigned int cycles = 0;
   unsigned int rejectedCorrections = 0;
   unsigned int cyclesWithoutMeasurement = 0;
+  unsigned int outliers = 0;
   std::string status = "ok"; //!< "ok", or why the run ended early
 };
 

@@ -103,6 +103,8 @@ INSTANTIATE_TEST_SUITE_P(
                    "'poses.initial_cMh'"},
         BrokenCase{"fractional seed", "seed: 1 ", "seed: 1.5 ", "'seed'"},
         BrokenCase{"list instead of a number", "tolerance: 0.0001", "tolerance: [0.0001]", "'tolerance'"},
+        BrokenCase{"timeout shorter than the stop", "timeout: 5.0", "timeout: 0.1", "'measurement.timeout'"},
+        BrokenCase{"negative max age", "max_age: 0.1", "max_age: -1", "'measurement.max_age'"},
         BrokenCase{"not YAML", "servo:", "servo: [unclosed", "not valid YAML"}));
 
 TEST(ServoConfig, ATopLevelThatIsNotAMappingOrAMissingFileIsAClearError)

@@ -34,6 +34,8 @@ public:
     return r;
   }
   virtual void reset() {}
+  //! Tells a policy with state that the robot was commanded `twist` (m/s, rad/s) this cycle instead of its output.
+  virtual void hold(const vpColVector &twist) { (void)twist; }
   virtual double tau() const = 0;
 
   //! The per-cycle correction (m, rad).

@@ -45,6 +45,7 @@ public:
   //! Decelerates towards rest within the acceleration caps.
   p2pvs::SaturationResult brake() override;
   void reset() override;
+  void hold(const vpColVector &twist) override { m_twist = twist; }
   double tau() const override { return m_tau; }
 
   //! The braking law b(d) above, capped at v_cap.

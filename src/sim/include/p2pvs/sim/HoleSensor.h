@@ -15,6 +15,7 @@ struct HoleMeasurement {
   vpHomogeneousMatrix cMh; //!< the measured hole pose in the camera frame, when found
   std::string reason;      //!< why not found
   double stamp = 0;        //!< time (s) at which the image behind it was taken
+  vpHomogeneousMatrix wMc; //!< where the camera was then, as the robot reported it
 };
 
 //! Something that sees the hole from the camera: an ideal sensor, or a rendered depth camera plus a detector.
@@ -22,7 +23,10 @@ class HoleSensor
 {
 public:
   virtual ~HoleSensor() = default;
-  //! The measurement available to the controller at time t, for a camera at true pose wMc.
+  /*!
+    The latest measurement available to the controller at time t, for a camera at pose wMc. Between frames it is
+    the previous one again, with its old stamp.
+  */
   virtual HoleMeasurement measure(const vpHomogeneousMatrix &wMc, double t) = 0;
   virtual std::string name() const = 0;
 };
@@ -42,6 +46,7 @@ public:
     m.found = true;
     m.cMh = wMc.inverse() * m_wMh(t);
     m.stamp = t;
+    m.wMc = wMc;
     return m;
   }
   std::string name() const override { return "ideal"; }

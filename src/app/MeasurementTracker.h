@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <string>
+
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+#include <p2pvs/sim/HoleSensor.h>
+
+namespace p2pvs
+{
+
+//! How measurements are held between frames, checked, and given up on. Units: s, m, rad.
+struct MeasurementSettings {
+  double stopTime = 0.2;          //!< the tool decelerates to rest within this after the hole is lost
+  double timeout = 5.0;           //!< lost for this long ends the run with status "lost"
+  double maxAge = 0.1;            //!< a held measurement older than this is no measurement
+  double jumpTranslation = 0.02;  //!< a new hole position this far from the held one is an outlier
+  double jumpAxis = 0.0872664626; //!< ... or a hole axis turned this much (5 deg); the roll about it is free
+  int acceptAfter = 5;            //!< that many outliers in a row are taken as the hole having moved
+};
+
+/*!
+  Holds the last accepted hole measurement as a world pose wMh = wMc(frame) cMh(frame), so that every control cycle
+  between frames uses cMh = wMc(now)^-1 wMh: the last measurement corrected by the robot's own motion since the
+  frame, rather than a stale pose that makes the loop lurch at each new frame. Rejects pose jumps the hole cannot
+  make, and says when there is no usable measurement (not found, too old).
+*/
+class MeasurementTracker
+{
+public:
+  explicit MeasurementTracker(const MeasurementSettings &settings) : m_settings(settings) {}
+
+  struct State {
+    bool valid = false;      //!< a measurement the servo may use this cycle
+    vpHomogeneousMatrix cMh; //!< the held measurement seen from the camera now, when valid
+    double age = -1;         //!< s since the frame behind it (-1: none yet)
+    bool fresh = false;      //!< a new frame arrived this cycle
+    bool outlier = false;    //!< that frame was rejected as a jump
+    std::string reason;      //!< why not valid
+  };
+
+  State update(const HoleMeasurement &m, const vpHomogeneousMatrix &wMcNow, double t);
+
+private:
+  MeasurementSettings m_settings;
+  bool m_have = false;
+  vpHomogeneousMatrix m_wMh;
+  double m_stamp = 0;
+  double m_lastFrameStamp = -1;
+  bool m_lastFrameFound = false;
+  std::string m_lastReason = "no measurement yet";
+  int m_outliersInARow = 0;
+};
+
+} // namespace p2pvs
