@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <array>
+#include <memory>
+
+#include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/core/vpMatrix.h>
+
+#include <p2pvs/sim/Kr120Params.h>
+
+namespace p2pvs
+{
+
+using JointVector = std::array<double, 6>;
+
+/*!
+  The KR120 R2500 pro as a Simbody multibody system: six pin mobilizers on the joint origins and axes of the
+  parameters, link masses, a rigid payload and uniform gravity. Kinematic queries run on a scratch state of
+  their own, so they never disturb a simulation that integrates the same system.
+
+  The tool frame t is rigid on link_6 at fMt = fMc * cMt. Simbody stays out of this header.
+*/
+class Kr120Model
+{
+public:
+  Kr120Model(const Kr120Params &params, const vpHomogeneousMatrix &cMt);
+  ~Kr120Model();
+  Kr120Model(const Kr120Model &) = delete;
+  Kr120Model &operator=(const Kr120Model &) = delete;
+
+  const Kr120Params &params() const { return m_params; }
+  const vpHomogeneousMatrix &fMt() const { return m_fMt; }
+
+  vpHomogeneousMatrix wMflange(const JointVector &q) const; //!< URDF flange link (x out of the flange)
+  vpHomogeneousMatrix wMf(const JointVector &q) const;      //!< tool0 = $FLANGE (z out of the flange)
+  vpHomogeneousMatrix wMc(const JointVector &q) const;      //!< camera
+  vpHomogeneousMatrix wMt(const JointVector &q) const;      //!< tool
+
+  //! Tool Jacobian from Simbody's frame Jacobian: tool twist (v, w) in the tool frame, ViSP order, = J qdot. 6x6.
+  vpMatrix toolJacobian(const JointVector &q) const;
+
+  //! Joint torques (N m) that hold the arm still at q against gravity.
+  JointVector gravityTorques(const JointVector &q) const;
+
+  bool withinLimits(const JointVector &q, double margin = 0) const;
+
+  struct Impl; //!< Simbody objects; see Kr120ModelImpl.h inside the room
+  Impl &impl() { return *m_impl; }
+  const Impl &impl() const { return *m_impl; }
+
+private:
+  Kr120Params m_params;
+  vpHomogeneousMatrix m_fMt;
+  std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace p2pvs
