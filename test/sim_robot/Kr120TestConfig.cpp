@@ -74,6 +74,9 @@ Kr120Params loadKr120TestParams(const std::string &path)
   return p;
 }
 
-vpHomogeneousMatrix paperCMt() { return vpHomogeneousMatrix(0, 0.15, 0, 0, 0, 0); }
+vpHomogeneousMatrix paperCMt()
+{
+  return vpHomogeneousMatrix(0, 0.15, 0, 0, 0, 0);
+}
 
 } // namespace p2pvs::test

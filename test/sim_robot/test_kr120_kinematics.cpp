@@ -80,7 +80,7 @@ TEST_F(Kr120Kinematics, ZeroPoseFlangeMatchesReference)
   EXPECT_NEAR(F[2][3], 0.634, 1e-12);
   EXPECT_LT(rotationGap(F, vpHomogeneousMatrix(2.715, 0, 0.634, 0, 0, 0)), 1e-12);
   const vpHomogeneousMatrix f = model.wMf(JointVector{});
-  EXPECT_NEAR(f[0][2], 1.0, 1e-12); // z_f along x_b
+  EXPECT_NEAR(f[0][2], 1.0, 1e-12);  // z_f along x_b
   EXPECT_NEAR(f[2][0], -1.0, 1e-12); // x_f points down
 }
 

@@ -52,8 +52,8 @@ DiffIkStep differentialIkStep(const vpMatrix &J, const vpColVector &toolTwist, c
   for (int i = 0; i < 6; ++i)
     prev[i] = qdotPrev[i];
 
-  const bool valid = toolTwist.size() == 6 && finite(toolTwist) && std::isfinite(tau) && tau > 0 &&
-                     J.getRows() == 6 && J.getCols() == 6;
+  const bool valid = toolTwist.size() == 6 && finite(toolTwist) && std::isfinite(tau) && tau > 0 && J.getRows() == 6 &&
+                     J.getCols() == 6;
   const double dt = std::isfinite(tau) && tau > 0 ? tau : 0.004; // for braking only
   Mat6 Je = Mat6::Zero();
   Vec6 V = Vec6::Zero();

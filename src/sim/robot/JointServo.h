@@ -25,7 +25,7 @@ class ComputedTorqueServo : public SimTK::Force::Custom::Implementation
 {
 public:
   ComputedTorqueServo(const Kr120Model::Impl &model, const JointReference &ref, double kp, double kd)
-    : m_model(model), m_ref(ref), m_kp(kp), m_kd(kd)
+      : m_model(model), m_ref(ref), m_kp(kp), m_kd(kd)
   {
   }
 

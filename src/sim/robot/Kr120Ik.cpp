@@ -114,15 +114,16 @@ bool outsideWorkspace(const Kr120Model &model, const vpHomogeneousMatrix &wMtSta
   if (d <= reach)
     return false;
   char buf[160];
-  std::snprintf(buf, sizeof buf, "target outside the workspace: wrist centre %.3f m from the shoulder, reach %.3f m",
-                d, reach);
+  std::snprintf(buf, sizeof buf, "target outside the workspace: wrist centre %.3f m from the shoulder, reach %.3f m", d,
+                reach);
   why = buf;
   return true;
 }
 
 } // namespace
 
-Kr120IkResult solveIk(const Kr120Model &model, const vpHomogeneousMatrix &wMx, Kr120Frame frame, const JointVector &seed)
+Kr120IkResult solveIk(const Kr120Model &model, const vpHomogeneousMatrix &wMx, Kr120Frame frame,
+                      const JointVector &seed)
 {
   const Kr120Params &p = model.params();
   vpHomogeneousMatrix wMtStar = wMx;

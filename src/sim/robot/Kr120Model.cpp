@@ -36,12 +36,15 @@ Transform toSimbody(const vpHomogeneousMatrix &M)
 namespace
 {
 
-Vec3 vec3(const std::array<double, 3> &a) { return Vec3(a[0], a[1], a[2]); }
+Vec3 vec3(const std::array<double, 3> &a)
+{
+  return Vec3(a[0], a[1], a[2]);
+}
 
 // A pin turns about the z axis its F and M frames share, so both frames carry the rotation taking z onto the
 // joint axis; at q = 0 the child link is then aligned with its parent, as in the URDF.
-void addPin(Kr120Model::Impl &m, int i, MobilizedBody &parent, const Transform &parentOffset,
-            const Kr120Joint &joint, const MassProperties &mass)
+void addPin(Kr120Model::Impl &m, int i, MobilizedBody &parent, const Transform &parentOffset, const Kr120Joint &joint,
+            const MassProperties &mass)
 {
   Vec3 axis = vec3(joint.axis);
   if (axis.norm() < 1e-9)
@@ -55,7 +58,7 @@ void addPin(Kr120Model::Impl &m, int i, MobilizedBody &parent, const Transform &
 } // namespace
 
 Kr120Model::Kr120Model(const Kr120Params &params, const vpHomogeneousMatrix &cMt)
-  : m_params(params), m_fMt(params.fMc * cMt), m_impl(std::make_unique<Impl>())
+    : m_params(params), m_fMt(params.fMc * cMt), m_impl(std::make_unique<Impl>())
 {
   Impl &m = *m_impl;
   m.X_6flange = toSimbody(params.l6Mflange);
@@ -68,8 +71,7 @@ Kr120Model::Kr120Model(const Kr120Params &params, const vpHomogeneousMatrix &cMt
     const Kr120Link &link = params.links[i];
     double mass = link.mass;
     Vec3 com = vec3(link.com);
-    Inertia aboutOrigin =
-        Inertia(vec3(link.inertia)).shiftFromMassCenter(com, mass); // principal moments in link axes
+    Inertia aboutOrigin = Inertia(vec3(link.inertia)).shiftFromMassCenter(com, mass); // principal moments in link axes
     if (i == 5 && params.payloadMass > 0) {
       // The payload is a point mass: its own inertia is small next to its lever arm.
       Vec3 payloadCom = m.X_6f * vec3(params.payloadCom);
@@ -81,8 +83,8 @@ Kr120Model::Kr120Model(const Kr120Params &params, const vpHomogeneousMatrix &cMt
       throw std::invalid_argument("kr120: link " + link.name + " needs a positive mass");
     m.masses[i] = mass;
     m.comInBody[i] = com;
-    MobilizedBody &parent = i == 0 ? static_cast<MobilizedBody &>(m.matter.updGround())
-                                   : m.matter.updMobilizedBody(m.bodies[i - 1]);
+    MobilizedBody &parent =
+        i == 0 ? static_cast<MobilizedBody &>(m.matter.updGround()) : m.matter.updMobilizedBody(m.bodies[i - 1]);
     Transform offset = i == 0 ? toSimbody(params.wMb) : Transform();
     addPin(m, i, parent, offset, params.joints[i], MassProperties(mass, com, aboutOrigin));
   }
@@ -141,7 +143,10 @@ void Kr120Model::Impl::gravityBodyForces(const State &s, Vector_<SpatialVec> &ou
   }
 }
 
-vpHomogeneousMatrix Kr120Model::Impl::wMt(const State &s) const { return toVisp(link6().getBodyTransform(s) * X_6t); }
+vpHomogeneousMatrix Kr120Model::Impl::wMt(const State &s) const
+{
+  return toVisp(link6().getBodyTransform(s) * X_6t);
+}
 
 vpMatrix Kr120Model::Impl::toolJacobian(const State &s) const
 {
@@ -179,10 +184,22 @@ vpHomogeneousMatrix frameAt(const Kr120Model::Impl &m, const JointVector &q, con
 }
 } // namespace
 
-vpHomogeneousMatrix Kr120Model::wMflange(const JointVector &q) const { return frameAt(*m_impl, q, m_impl->X_6flange); }
-vpHomogeneousMatrix Kr120Model::wMf(const JointVector &q) const { return frameAt(*m_impl, q, m_impl->X_6f); }
-vpHomogeneousMatrix Kr120Model::wMc(const JointVector &q) const { return frameAt(*m_impl, q, m_impl->X_6c); }
-vpHomogeneousMatrix Kr120Model::wMt(const JointVector &q) const { return frameAt(*m_impl, q, m_impl->X_6t); }
+vpHomogeneousMatrix Kr120Model::wMflange(const JointVector &q) const
+{
+  return frameAt(*m_impl, q, m_impl->X_6flange);
+}
+vpHomogeneousMatrix Kr120Model::wMf(const JointVector &q) const
+{
+  return frameAt(*m_impl, q, m_impl->X_6f);
+}
+vpHomogeneousMatrix Kr120Model::wMc(const JointVector &q) const
+{
+  return frameAt(*m_impl, q, m_impl->X_6c);
+}
+vpHomogeneousMatrix Kr120Model::wMt(const JointVector &q) const
+{
+  return frameAt(*m_impl, q, m_impl->X_6t);
+}
 
 vpMatrix Kr120Model::toolJacobian(const JointVector &q) const
 {

@@ -16,12 +16,12 @@ struct Kr120Model::Impl {
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
   std::array<SimTK::MobilizedBodyIndex, 6> bodies;
-  std::array<double, 6> masses{};           //!< including the payload on link_6
-  std::array<SimTK::Vec3, 6> comInBody;     //!< idem
+  std::array<double, 6> masses{};       //!< including the payload on link_6
+  std::array<SimTK::Vec3, 6> comInBody; //!< idem
   SimTK::Vec3 gravity;
   SimTK::Transform X_6flange, X_6f, X_6c, X_6t; //!< frames rigid on link_6
   mutable SimTK::State scratch;
-  JointReference servoRef;                 //!< read by the servo force; owned here so it outlives it
+  JointReference servoRef; //!< read by the servo force; owned here so it outlives it
   const ComputedTorqueServo *servo = nullptr;
 
   const SimTK::MobilizedBody &link6() const { return matter.getMobilizedBody(bodies[5]); }
@@ -33,9 +33,9 @@ struct Kr120Model::Impl {
 
   //! Gravity as spatial body forces (Ground first), for inverse dynamics. Needs Stage::Position.
   void gravityBodyForces(const SimTK::State &s, SimTK::Vector_<SimTK::SpatialVec> &out) const;
-  vpHomogeneousMatrix wMt(const SimTK::State &s) const;    //!< Needs Stage::Position
-  vpMatrix toolJacobian(const SimTK::State &s) const;      //!< Needs Stage::Position
-  SimTK::Vec6 toolTwist(const SimTK::State &s) const;      //!< (v, w) in t; needs Stage::Velocity
+  vpHomogeneousMatrix wMt(const SimTK::State &s) const; //!< Needs Stage::Position
+  vpMatrix toolJacobian(const SimTK::State &s) const;   //!< Needs Stage::Position
+  SimTK::Vec6 toolTwist(const SimTK::State &s) const;   //!< (v, w) in t; needs Stage::Velocity
 };
 
 vpHomogeneousMatrix toVisp(const SimTK::Transform &X);

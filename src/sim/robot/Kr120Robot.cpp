@@ -16,7 +16,7 @@ using namespace SimTK;
 
 struct Kr120Robot::Sim {
   std::unique_ptr<Integrator> integrator;
-  State lastGood; //!< state at the end of the last cycle that stayed finite
+  JointVector lastGoodQ{}; //!< joint angles at the end of the last cycle that stayed finite
 };
 
 namespace
@@ -59,8 +59,8 @@ bool finiteState(const State &s)
 } // namespace
 
 Kr120Robot::Kr120Robot(const Kr120Params &params, const vpHomogeneousMatrix &cMt, const JointVector &q0)
-  : m_model(std::make_unique<Kr120Model>(params, cMt)), m_sim(std::make_unique<Sim>()), m_qRef(q0),
-    m_measuredTwist(6, 0.0)
+    : m_model(std::make_unique<Kr120Model>(params, cMt)), m_sim(std::make_unique<Sim>()), m_qRef(q0),
+      m_measuredTwist(6, 0.0)
 {
   if (!m_model->withinLimits(q0))
     throw std::invalid_argument("kr120: start configuration outside the joint limits");
@@ -71,7 +71,7 @@ Kr120Robot::Kr120Robot(const Kr120Params &params, const vpHomogeneousMatrix &cMt
   m.system.realize(s, Stage::Acceleration);
   m_sim->integrator = makeIntegrator(params.integrator, m.system);
   m_sim->integrator->initialize(s);
-  m_sim->lastGood = m_sim->integrator->getState();
+  m_sim->lastGoodQ = q0;
 }
 
 Kr120Robot::~Kr120Robot() = default;
@@ -97,41 +97,43 @@ RobotStepReport Kr120Robot::step(const vpColVector &toolTwist, double tau)
   const double cycle = validTau ? tau : 0.004; // a bad cycle time still lets the arm brake for one nominal cycle
 
   // Differential IK runs on the reference, so the planned path does not depend on the servo's lag.
-  m_lastDiffIk = differentialIkStep(m_model->toolJacobian(m_qRef), toolTwist, m_qRef, m_qdotRef, tau, p.joints,
-                                    p.diffIk);
+  m_lastDiffIk =
+      differentialIkStep(m_model->toolJacobian(m_qRef), toolTwist, m_qRef, m_qdotRef, tau, p.joints, p.diffIk);
   m_qdotRef = m_lastDiffIk.qdot;
 
   const vpHomogeneousMatrix wMtStart = wMt();
-  State s = integ.getState();
-  const double t0 = s.getTime();
+  const double t0 = integ.getTime();
   m.servoRef = JointReference{true, t0, m_qRef, m_qdotRef};
-  // The reference is not part of the state: restart the integrator so no stale force survives the change.
-  s.invalidateAllCacheAtOrAbove(Stage::Dynamics);
-  integ.initialize(s);
+  // The reference is not part of the state: drop every cached force and restart the integration interval, so the
+  // first stage of the next step sees the new reference. (Cheaper than initialize(), which copies the state.)
+  integ.updAdvancedState().invalidateAllCacheAtOrAbove(Stage::Dynamics);
+  integ.reinitialize(Stage::Dynamics, false);
   if (p.integrator.method == "rk3")
     integ.setFixedStepSize(cycle / std::ceil(cycle / p.integrator.step - 1e-9));
 
   RobotStepReport report{m_lastDiffIk.ok, m_lastDiffIk.reason, m_lastDiffIk.commandScale};
   bool failed = false;
   try {
-    integ.stepTo(t0 + cycle);
-    failed = !finiteState(integ.getState());
+    // stepTo also returns at the start of a continuous interval, right after initialize(): go on to the end.
+    for (int calls = 0; calls < 10000 && integ.getTime() < t0 + cycle; ++calls)
+      integ.stepTo(t0 + cycle);
+    failed = integ.getTime() < t0 + cycle || !finiteState(integ.getState());
   } catch (const std::exception &e) {
     failed = true;
   }
   if (failed) {
-    // Never hand out a NaN: freeze at the last good state, at rest, and say so.
-    State frozen = m_sim->lastGood;
-    frozen.updU() = 0;
+    // Never hand out a NaN: freeze at the last good configuration, at rest, and say so.
+    State frozen = m.system.getDefaultState();
+    m.setJoints(frozen, m_sim->lastGoodQ, JointVector{});
     frozen.setTime(t0 + cycle);
-    m_qRef = m.jointAngles(frozen);
+    m_qRef = m_sim->lastGoodQ;
     m_qdotRef = JointVector{};
     m.servoRef = JointReference{true, frozen.getTime(), m_qRef, m_qdotRef};
     integ.initialize(frozen);
     m_measuredTwist = vpColVector(6, 0.0);
-    return {false, "simulation diverged: arm frozen at its last good state", 0.0};
+    return {false, "simulation diverged: arm frozen at its last good configuration", 0.0};
   }
-  m_sim->lastGood = integ.getState();
+  m_sim->lastGoodQ = m.jointAngles(integ.getState());
   for (int i = 0; i < 6; ++i)
     m_qRef[i] += m_qdotRef[i] * cycle;
 
@@ -154,11 +156,26 @@ vpHomogeneousMatrix Kr120Robot::wMt() const
   return m_model->impl().wMt(realized(m_model->impl(), *m_sim->integrator, Stage::Position));
 }
 
-vpHomogeneousMatrix Kr120Robot::wMc() const { return wMt() * m_model->fMt().inverse() * params().fMc; }
-vpHomogeneousMatrix Kr120Robot::wMf() const { return wMt() * m_model->fMt().inverse(); }
-double Kr120Robot::time() const { return m_sim->integrator->getState().getTime(); }
-JointVector Kr120Robot::jointAngles() const { return m_model->impl().jointAngles(m_sim->integrator->getState()); }
-JointVector Kr120Robot::jointSpeeds() const { return m_model->impl().jointSpeeds(m_sim->integrator->getState()); }
+vpHomogeneousMatrix Kr120Robot::wMc() const
+{
+  return wMt() * m_model->fMt().inverse() * params().fMc;
+}
+vpHomogeneousMatrix Kr120Robot::wMf() const
+{
+  return wMt() * m_model->fMt().inverse();
+}
+double Kr120Robot::time() const
+{
+  return m_sim->integrator->getState().getTime();
+}
+JointVector Kr120Robot::jointAngles() const
+{
+  return m_model->impl().jointAngles(m_sim->integrator->getState());
+}
+JointVector Kr120Robot::jointSpeeds() const
+{
+  return m_model->impl().jointSpeeds(m_sim->integrator->getState());
+}
 
 JointVector Kr120Robot::referenceAngles() const
 {

@@ -15,11 +15,11 @@ enum class Kr120Frame { flange, camera, tool };
 
 struct Kr120IkResult {
   bool ok = false;
-  JointVector q{};           //!< solution (or the best attempt when !ok), inside the joint limits
-  double positionError = 0;  //!< m, of the tool frame
-  double angleError = 0;     //!< rad, of the tool frame
-  int iterations = 0;        //!< over all starts
-  std::string reason;        //!< empty when ok
+  JointVector q{};          //!< solution (or the best attempt when !ok), inside the joint limits
+  double positionError = 0; //!< m, of the tool frame
+  double angleError = 0;    //!< rad, of the tool frame
+  int iterations = 0;       //!< over all starts
+  std::string reason;       //!< empty when ok
 };
 
 /*!
@@ -28,6 +28,7 @@ struct Kr120IkResult {
   solutions found it returns the one nearest the seed. A wrist centre beyond the arm's reach is reported as
   outside the workspace without iterating.
 */
-Kr120IkResult solveIk(const Kr120Model &model, const vpHomogeneousMatrix &wMx, Kr120Frame frame, const JointVector &seed);
+Kr120IkResult solveIk(const Kr120Model &model, const vpHomogeneousMatrix &wMx, Kr120Frame frame,
+                      const JointVector &seed);
 
 } // namespace p2pvs

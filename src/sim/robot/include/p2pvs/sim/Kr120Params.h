@@ -63,19 +63,19 @@ struct Kr120IntegratorParams {
 */
 struct Kr120Params {
   std::array<Kr120Joint, 6> joints;
-  std::array<Kr120Link, 6> links;    //!< link_1 ... link_6
-  vpHomogeneousMatrix wMb;           //!< robot base in the world
-  std::array<double, 3> gravity{};   //!< in the world (m/s^2)
-  vpHomogeneousMatrix l6Mflange;     //!< URDF flange link on link_6 (x out of the flange)
-  vpHomogeneousMatrix flangeMf;      //!< tool0 = KUKA $FLANGE, frame f (z out of the flange)
-  vpHomogeneousMatrix fMc;           //!< camera mount: camera frame c in f
-  double payloadMass = 0;            //!< camera, hose and brackets, rigid on the flange (kg)
-  std::array<double, 3> payloadCom{};//!< in f (m)
+  std::array<Kr120Link, 6> links;     //!< link_1 ... link_6
+  vpHomogeneousMatrix wMb;            //!< robot base in the world
+  std::array<double, 3> gravity{};    //!< in the world (m/s^2)
+  vpHomogeneousMatrix l6Mflange;      //!< URDF flange link on link_6 (x out of the flange)
+  vpHomogeneousMatrix flangeMf;       //!< tool0 = KUKA $FLANGE, frame f (z out of the flange)
+  vpHomogeneousMatrix fMc;            //!< camera mount: camera frame c in f
+  double payloadMass = 0;             //!< camera, hose and brackets, rigid on the flange (kg)
+  std::array<double, 3> payloadCom{}; //!< in f (m)
   Kr120ServoParams servo;
   Kr120DiffIkParams diffIk;
   Kr120IkParams ik;
   Kr120IntegratorParams integrator;
-  std::array<double, 6> home{};      //!< joint angles (rad) used as the default IK seed
+  std::array<double, 6> home{}; //!< joint angles (rad) used as the default IK seed
 };
 
 } // namespace p2pvs

@@ -42,15 +42,15 @@ public:
 
   vpHomogeneousMatrix wMc() const;
   vpHomogeneousMatrix wMf() const;
-  double time() const;                     //!< simulated time (s)
-  JointVector jointAngles() const;         //!< simulated (rad)
-  JointVector jointSpeeds() const;         //!< simulated (rad/s)
-  JointVector referenceAngles() const;     //!< where the joint servo is heading at this instant (rad)
-  JointVector trackingError() const;       //!< reference minus simulated joint angles (rad)
-  double toolPositionTrackingError() const; //!< distance between the reference's and the simulated tool (m)
-  double toolAngleTrackingError() const;   //!< rotation between the reference's and the simulated tool (rad)
+  double time() const;                        //!< simulated time (s)
+  JointVector jointAngles() const;            //!< simulated (rad)
+  JointVector jointSpeeds() const;            //!< simulated (rad/s)
+  JointVector referenceAngles() const;        //!< where the joint servo is heading at this instant (rad)
+  JointVector trackingError() const;          //!< reference minus simulated joint angles (rad)
+  double toolPositionTrackingError() const;   //!< distance between the reference's and the simulated tool (m)
+  double toolAngleTrackingError() const;      //!< rotation between the reference's and the simulated tool (rad)
   vpColVector instantaneousToolTwist() const; //!< tool twist now, from the simulated joint speeds
-  JointVector servoTorques() const;        //!< N m
+  JointVector servoTorques() const;           //!< N m
   const DiffIkStep &lastDiffIk() const { return m_lastDiffIk; }
   const Kr120Model &model() const { return *m_model; }
   const Kr120Params &params() const { return m_model->params(); }
