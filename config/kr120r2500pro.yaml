@@ -5,43 +5,36 @@
 # - Position limits: that same file. They equal its KR 16-2 file, so they may be copied; kept as the best public figure.
 # - Speeds, accelerations, masses: KUKA's description of the sister model KR120 R2700-2 (PROXIES).
 # - Centres of mass and inertias: PROXIES estimated as cylinders and boxes along each link (no public source).
-# Units: metres, kilograms, degrees (as named), seconds.
+# Units: metres, kilograms, degrees (as named), seconds. Poses are [x, y, z, a, b, c] with R = Rz(a) Ry(b) Rx(c).
+# Every key is required; unknown keys are rejected.
 
-base:                      # robot base frame b in the world w
-  xyz: [0, 0, 0]
-  abc_deg: [0, 0, 0]       # KUKA convention R = Rz(a) Ry(b) Rx(c)
+base: [0, 0, 0, 0, 0, 0]   # robot base frame b in the world w
 gravity: [0, 0, -9.81]     # world frame
 
-joints:
-  - {name: A1, origin: [0, 0, 0.675],     axis: [0, 0, -1], limits_deg: [-185, 185], max_speed_deg_s: 116.8, max_accel_deg_s2: 156}
-  - {name: A2, origin: [0.35, 0, 0],      axis: [0, 1, 0],  limits_deg: [-155, 35],  max_speed_deg_s: 111.5, max_accel_deg_s2: 134}
-  - {name: A3, origin: [1.15, 0, 0],      axis: [0, 1, 0],  limits_deg: [-130, 154], max_speed_deg_s: 119.4, max_accel_deg_s2: 369}
-  - {name: A4, origin: [1.0, 0, -0.041],  axis: [-1, 0, 0], limits_deg: [-350, 350], max_speed_deg_s: 190,   max_accel_deg_s2: 999}
-  - {name: A5, origin: [0, 0, 0],         axis: [0, 1, 0],  limits_deg: [-130, 130], max_speed_deg_s: 180,   max_accel_deg_s2: 518}
-  - {name: A6, origin: [0, 0, 0],         axis: [-1, 0, 0], limits_deg: [-350, 350], max_speed_deg_s: 260,   max_accel_deg_s2: 492}
+joints:                    # in chain order; origin and axis in the parent link frame at the zero pose
+  A1: {origin: [0, 0, 0.675],    axis: [0, 0, -1], limits_deg: [-185, 185], max_speed_deg_s: 116.8, max_accel_deg_s2: 156}
+  A2: {origin: [0.35, 0, 0],     axis: [0, 1, 0],  limits_deg: [-155, 35],  max_speed_deg_s: 111.5, max_accel_deg_s2: 134}
+  A3: {origin: [1.15, 0, 0],     axis: [0, 1, 0],  limits_deg: [-130, 154], max_speed_deg_s: 119.4, max_accel_deg_s2: 369}
+  A4: {origin: [1.0, 0, -0.041], axis: [-1, 0, 0], limits_deg: [-350, 350], max_speed_deg_s: 190,   max_accel_deg_s2: 999}
+  A5: {origin: [0, 0, 0],        axis: [0, 1, 0],  limits_deg: [-130, 130], max_speed_deg_s: 180,   max_accel_deg_s2: 518}
+  A6: {origin: [0, 0, 0],        axis: [-1, 0, 0], limits_deg: [-350, 350], max_speed_deg_s: 260,   max_accel_deg_s2: 492}
 
 # Masses from the KR120 R2700-2 (base 226 kg is fixed to the ground and plays no part). Centres of mass and
 # principal inertias (about the centre of mass, link axes) are proxy estimates.
-links:
-  - {name: link_1, mass: 363,  com: [0.15, 0, -0.20],  inertia: [30, 35, 30]}       # rotating column, box ~0.7 x 0.6 x 0.8 m
-  - {name: link_2, mass: 232,  com: [0.575, 0, 0],     inertia: [2.6, 27, 27]}      # upper arm, cylinder r 0.15 m, 1.15 m
-  - {name: link_3, mass: 182,  com: [0.25, 0, 0],      inertia: [2.0, 12, 12]}      # elbow housing with the A4-A6 motors
-  - {name: link_4, mass: 42.4, com: [-0.35, 0, 0],     inertia: [0.2, 1.4, 1.4]}    # forearm tube rotating with A4
-  - {name: link_5, mass: 17.0, com: [0.08, 0, 0],      inertia: [0.08, 0.1, 0.1]}   # wrist housing
-  - {name: link_6, mass: 6.6,  com: [0.19, 0, 0],      inertia: [0.02, 0.015, 0.015]} # flange
+links:                     # link_i moves with joint Ai
+  link_1: {mass: 363,  com: [0.15, 0, -0.20], inertia: [30, 35, 30]}        # rotating column, box ~0.7 x 0.6 x 0.8 m
+  link_2: {mass: 232,  com: [0.575, 0, 0],    inertia: [2.6, 27, 27]}       # upper arm, cylinder r 0.15 m, 1.15 m
+  link_3: {mass: 182,  com: [0.25, 0, 0],     inertia: [2.0, 12, 12]}       # elbow housing with the A4-A6 motors
+  link_4: {mass: 42.4, com: [-0.35, 0, 0],    inertia: [0.2, 1.4, 1.4]}     # forearm tube rotating with A4
+  link_5: {mass: 17.0, com: [0.08, 0, 0],     inertia: [0.08, 0.1, 0.1]}    # wrist housing
+  link_6: {mass: 6.6,  com: [0.19, 0, 0],     inertia: [0.02, 0.015, 0.015]} # flange
 
-flange:                    # URDF flange on link_6 (x out of the flange)
-  xyz: [0.215, 0, 0]
-  abc_deg: [0, 0, 0]
-tool0:                     # frame f = KUKA $FLANGE = URDF tool0 (z out of the flange), in the flange link
-  xyz: [0, 0, 0]
-  abc_deg: [0, 90, 0]
+flange: [0.215, 0, 0, 0, 0, 0]  # URDF flange link on link_6 (x out of the flange)
+tool0: [0, 0, 0, 0, 90, 0]      # frame f = KUKA $FLANGE = URDF tool0 (z out of the flange), in the flange link
 # Camera mount fMc. The camera looks along z_f with its y axis along x_f, which points down when the tool points
 # horizontally (image upright). With the servo's cMt = translation (0, 0.15, 0) the tool tip lands on the flange
 # axis, 0.25 m out: fMt = fMc cMt = translation (0, 0, 0.25) with the camera's axes.
-camera_mount:
-  xyz: [-0.15, 0, 0.25]
-  abc_deg: [-90, 0, 0]
+camera_mount: [-0.15, 0, 0.25, -90, 0, 0]
 payload:                   # D435, hose nozzle and brackets, rigid on the flange (PROXY)
   mass: 5
   com: [0, 0, 0.12]        # in f

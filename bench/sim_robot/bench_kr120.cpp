@@ -8,7 +8,8 @@
 #include <p2pvs/sim/DifferentialIk.h>
 #include <p2pvs/sim/Kr120Robot.h>
 
-#include "Kr120TestConfig.h"
+#include "Kr120Config.h"
+#include "Kr120TestSupport.h"
 
 namespace
 {
@@ -17,7 +18,7 @@ using namespace p2pvs;
 
 Kr120Params params(const std::string &integrator)
 {
-  Kr120Params p = test::loadKr120TestParams(std::string(P2PVS_SOURCE_DIR) + "/config/kr120r2500pro.yaml");
+  Kr120Params p = loadKr120ParamsFile(std::string(P2PVS_SOURCE_DIR) + "/config/kr120r2500pro.yaml");
   if (!integrator.empty())
     p.integrator.method = integrator;
   return p;

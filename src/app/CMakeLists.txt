@@ -7,6 +7,7 @@ find_package(nlohmann_json REQUIRED)
 add_library(p2pvs_app STATIC
   ConfigNode.cpp
   ConvergenceTracker.cpp
+  Kr120Config.cpp
   KukaPose.cpp
   Plots.cpp
   ServoCommand.cpp

@@ -10,7 +10,7 @@
 
 #include <p2pvs/sim/Kr120Model.h>
 
-#include "Kr120TestConfig.h"
+#include "Kr120TestSupport.h"
 
 namespace p2pvs
 {
@@ -66,7 +66,7 @@ std::vector<JointVector> testConfigurations(const Kr120Params &p, int n, unsigne
 class Kr120Kinematics : public ::testing::Test
 {
 protected:
-  Kr120Params params = test::loadKr120TestParams();
+  Kr120Params params = test::kr120Params();
   Kr120Model model{params, test::paperCMt()};
 };
 
