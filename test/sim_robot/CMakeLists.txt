@@ -3,3 +3,7 @@
 if(TARGET p2pvs_app)
   p2pvs_add_test(test_kr120_kinematics SOURCES test_kr120_kinematics.cpp LIBS p2pvs_app TIMEOUT 60)
 endif()
+if(TARGET p2pvs_app)
+  p2pvs_add_test(test_kr120_diffik SOURCES test_kr120_diffik.cpp LIBS p2pvs_app TIMEOUT 60)
+  p2pvs_add_test(test_kr120_ik SOURCES test_kr120_ik.cpp LIBS p2pvs_app TIMEOUT 120)
+endif()
