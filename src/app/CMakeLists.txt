@@ -8,6 +8,7 @@ add_library(p2pvs_app STATIC
   ConfigNode.cpp
   ConvergenceTracker.cpp
   Kr120Config.cpp
+  Kr120Setup.cpp
   KukaPose.cpp
   Plots.cpp
   ServoCommand.cpp

@@ -10,6 +10,7 @@
 #include <p2pvs/sim/HoleSensor.h>
 #include <p2pvs/sim/KinematicRobot.h>
 
+#include "Kr120Setup.h"
 #include "Plots.h"
 #include "ServoLog.h"
 #include "ServoLoop.h"
@@ -30,6 +31,8 @@ std::unique_ptr<Robot> makeRobot(const ServoConfig &c)
 {
   if (c.robot == "kinematic")
     return std::make_unique<KinematicRobot>(ServoLoop::initialWMt(c));
+  if (c.robot == "kr120")
+    return makeKr120Robot(c);
   throw ConfigError(c.file + ": key 'robot': '" + c.robot + "' is not available in this build");
 }
 
@@ -64,14 +67,33 @@ int runServoCommand(const ServoOptions &o)
   std::filesystem::create_directories(o.out);
   std::unique_ptr<Robot> robot = makeRobot(config);
   std::unique_ptr<HoleSensor> sensor = makeSensor(config);
+  // The KR120 adds its joints to the log and its limits to the summary.
+  const auto *kr120 = dynamic_cast<const Kr120Robot *>(robot.get());
+  std::unique_ptr<Kr120RunMonitor> monitor = kr120 ? std::make_unique<Kr120RunMonitor>(*kr120) : nullptr;
   ServoSummary summary;
   {
-    ServoLog log((std::filesystem::path(o.out) / "log.csv").string());
+    ServoLog log((std::filesystem::path(o.out) / "log.csv").string(),
+                 kr120 ? kr120LogColumns() : std::vector<std::string>{});
     ServoLoop loop(config, *robot, *sensor);
-    summary = loop.run([&log](const CycleRecord &r) { log.write(r); });
+    summary = loop.run([&](const CycleRecord &r) {
+      if (kr120) {
+        monitor->observe();
+        log.write(r, kr120LogValues(*kr120));
+      } else {
+        log.write(r);
+      }
+    });
   } // the log is complete on disk before the plots read it
-  writeSummaryJson((std::filesystem::path(o.out) / "summary.json").string(), summary, config);
+  writeSummaryJson((std::filesystem::path(o.out) / "summary.json").string(), summary, config,
+                   monitor ? monitor->summary() : nlohmann::json());
   printSummary(summary, config);
+  if (monitor) {
+    const nlohmann::json k = monitor->summary();
+    std::cout << "  kr120: measured max speeds " << summary.maxMeasuredVNorm << " m/s, "
+              << vpMath::deg(summary.maxMeasuredWNorm) << " deg/s; joint limit "
+              << (monitor->limitCrossed() ? "CROSSED" : "never crossed") << "; largest tool tracking error "
+              << k["max_tool_tracking_error_mm"].get<double>() << " mm\n";
+  }
   std::cout << "wrote " << o.out << "/log.csv, " << o.out << "/summary.json\n";
   if (!o.noPlots && runPlotScript("plot_servo.py", o.out) != 0) {
     std::cerr << "error: the plots could not be made (scripts/plot_servo.py with /usr/bin/python3 and matplotlib)\n";

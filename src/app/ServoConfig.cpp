@@ -8,7 +8,7 @@
 namespace p2pvs
 {
 
-const std::vector<std::string> kRobotModes = {"kinematic"};
+const std::vector<std::string> kRobotModes = {"kinematic", "kr120"};
 const std::vector<std::string> kCameraModes = {"ideal"};
 
 namespace

@@ -14,17 +14,21 @@
 namespace p2pvs
 {
 
-ServoLog::ServoLog(const std::string &path) : m_out(path), m_path(path)
+ServoLog::ServoLog(const std::string &path, const std::vector<std::string> &extraColumns)
+    : m_out(path), m_path(path), m_extra(extraColumns.size())
 {
   if (!m_out)
     throw std::runtime_error(path + ": cannot write the log");
   m_out << "t,e11,e12,e21,e22,e13,x,y,z,a,b,c,v_norm,w_norm,detected,"
            "servo_active,e11_true,e12_true,e21_true,e22_true,e13_true,mx,my,mz,ma,mb,mc,"
-           "vx,vy,vz,wx,wy,wz,v_meas,w_meas,rejected\n";
+           "vx,vy,vz,wx,wy,wz,v_meas,w_meas,rejected";
+  for (const std::string &col : extraColumns)
+    m_out << ',' << col;
+  m_out << '\n';
   m_out << std::setprecision(10);
 }
 
-void ServoLog::write(const CycleRecord &r)
+void ServoLog::write(const CycleRecord &r, const std::vector<double> &extra)
 {
   auto norm3 = [](const vpColVector &v, unsigned int f) { return std::hypot(v[f], v[f + 1], v[f + 2]); };
   m_out << r.t;
@@ -43,11 +47,14 @@ void ServoLog::write(const CycleRecord &r)
     m_out << ",,,,,,";
   for (unsigned int i = 0; i < 6; ++i)
     m_out << ',' << (i < 3 ? r.toolTwist[i] : vpMath::deg(r.toolTwist[i]));
-  m_out << ',' << norm3(r.measuredTwist, 0) << ',' << vpMath::deg(norm3(r.measuredTwist, 3)) << ',' << int(r.rejected)
-        << '\n';
+  m_out << ',' << norm3(r.measuredTwist, 0) << ',' << vpMath::deg(norm3(r.measuredTwist, 3)) << ',' << int(r.rejected);
+  for (size_t i = 0; i < m_extra; ++i)
+    m_out << ',' << (i < extra.size() ? extra[i] : NAN);
+  m_out << '\n';
 }
 
-void writeSummaryJson(const std::string &path, const ServoSummary &s, const ServoConfig &c)
+void writeSummaryJson(const std::string &path, const ServoSummary &s, const ServoConfig &c,
+                      const nlohmann::json &robotDetails)
 {
   using nlohmann::json;
   auto optional = [](const std::optional<double> &v) { return v ? json(*v) : json(nullptr); };
@@ -78,6 +85,8 @@ void writeSummaryJson(const std::string &path, const ServoSummary &s, const Serv
   j["saturation"] = c.saturation.type;
   j["robot"] = c.robot;
   j["camera"] = c.camera;
+  if (!robotDetails.is_null())
+    j[c.robot] = robotDetails;
   j["config"] = c.file;
   std::ofstream out(path);
   if (!out)

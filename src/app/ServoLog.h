@@ -3,6 +3,9 @@
 
 #include <fstream>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "ServoLoop.h"
 
@@ -17,15 +20,19 @@ namespace p2pvs
 class ServoLog
 {
 public:
-  explicit ServoLog(const std::string &path);
-  void write(const CycleRecord &r);
+  //! `extraColumns` go after the common ones, for what only one robot or camera knows (the KR120's joints).
+  explicit ServoLog(const std::string &path, const std::vector<std::string> &extraColumns = {});
+  void write(const CycleRecord &r, const std::vector<double> &extra = {});
 
 private:
   std::ofstream m_out;
   std::string m_path;
+  size_t m_extra = 0;
 };
 
 //! summary.json, with the config's key figures beside the results.
-void writeSummaryJson(const std::string &path, const ServoSummary &s, const ServoConfig &c);
+//! `robotDetails` (if not null) goes under the key of the robot's name.
+void writeSummaryJson(const std::string &path, const ServoSummary &s, const ServoConfig &c,
+                      const nlohmann::json &robotDetails = nullptr);
 
 } // namespace p2pvs

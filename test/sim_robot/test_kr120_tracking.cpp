@@ -20,6 +20,7 @@
 #include <p2pvs/sim/Kr120Robot.h>
 
 #include "Kr120TestSupport.h"
+#include "ServoBounds.h"
 
 namespace p2pvs
 {
@@ -28,51 +29,14 @@ namespace
 
 constexpr double deg = M_PI / 180;
 constexpr double tau = 0.004;
-constexpr double vMax = 0.05;       // m/s, REFERENCE.md section 3
-constexpr double wMax = 40 * deg;   // rad/s
-constexpr double intraCycle = 1.01; // J and the speeds drift within one 4 ms cycle: 1 % covers it
+constexpr double vMax = 0.05;     // m/s, REFERENCE.md section 3
+constexpr double wMax = 40 * deg; // rad/s
 
 vpColVector twist(double vx, double vy, double vz, double wx, double wy, double wz)
 {
   vpColVector v(6);
   v[0] = vx, v[1] = vy, v[2] = vz, v[3] = wx, v[4] = wy, v[5] = wz;
   return v;
-}
-
-double norm3(const vpColVector &v, int from)
-{
-  return std::sqrt(v[from] * v[from] + v[from + 1] * v[from + 1] + v[from + 2] * v[from + 2]);
-}
-
-struct Bounds {
-  JointVector error, speed; // per joint
-};
-
-Bounds servoBounds(const Kr120Params &p)
-{
-  const double w = p.servo.naturalFrequency, e = std::exp(1.0);
-  Bounds b;
-  for (int i = 0; i < 6; ++i) {
-    b.error[i] = p.joints[i].aMax * (1 / (w * w) + tau / (e * w));
-    b.speed[i] = p.joints[i].aMax * (2 / (e * w) + tau * (1 + std::exp(-2.0)));
-  }
-  return b;
-}
-
-// Bound on how much the measured tool speeds (v, w) can exceed the command's, at the robot's current state.
-std::pair<double, double> twistExcessBound(const Kr120Robot &robot, const Bounds &b)
-{
-  const Kr120Model &model = robot.model();
-  const vpMatrix J = model.toolJacobian(robot.jointAngles());
-  const vpMatrix Jref = model.toolJacobian(robot.referenceAngles());
-  vpColVector lag(6, 0.0), qdotRef(6);
-  for (int i = 0; i < 6; ++i)
-    qdotRef[i] = robot.lastDiffIk().qdot[i];
-  for (int r = 0; r < 6; ++r)
-    for (int j = 0; j < 6; ++j)
-      lag[r] += std::abs(J[r][j]) * b.speed[j];
-  const vpColVector mismatch = (J - Jref) * qdotRef;
-  return {intraCycle * (norm3(lag, 0) + norm3(mismatch, 0)), intraCycle * (norm3(lag, 3) + norm3(mismatch, 3))};
 }
 
 bool finite(const JointVector &q)
@@ -88,7 +52,7 @@ class Tracking : public ::testing::Test
 protected:
   void SetUp() override { ASSERT_EQ(params.servo.dampingRatio, 1.0) << "the bounds above assume critical damping"; }
   Kr120Params params = test::kr120Params();
-  Bounds bounds = servoBounds(params);
+  test::ServoBounds bounds = test::servoBounds(params, tau);
 };
 
 TEST_F(Tracking, HoldsStillAgainstGravity)
@@ -145,9 +109,9 @@ TEST_F(Tracking, ConstantTwistAtTheLimitsWithinTheServoBounds)
 
       // Measured speeds exceed the limits by no more than the servo's lag allows.
       const vpColVector m = robot.measuredToolTwist();
-      const auto [bv, bw] = twistExcessBound(robot, bounds);
-      ASSERT_LE(norm3(m, 0), vMax + bv) << "twist " << n << " cycle " << k;
-      ASSERT_LE(norm3(m, 3), wMax + bw) << "twist " << n << " cycle " << k;
+      const auto [bv, bw] = test::twistExcessBound(robot, bounds);
+      ASSERT_LE(test::norm3(m, 0), vMax + bv) << "twist " << n << " cycle " << k;
+      ASSERT_LE(test::norm3(m, 3), wMax + bw) << "twist " << n << " cycle " << k;
 
       // Over a cycle the reference moves exactly qdot_ref tau, so the measured twist differs from the command by
       // the change of the error over the cycle alone (and the Jacobian's change along the lag). Also, the reference's
@@ -164,9 +128,11 @@ TEST_F(Tracking, ConstantTwistAtTheLimitsWithinTheServoBounds)
       // what the reference did over the cycle: the command, as far as the limits let it through
       const vpColVector executed = vpExponentialMap::inverse(
           robot.model().wMt(qRefStart).inverse() * robot.model().wMt(robot.referenceAngles()), tau);
-      ASSERT_LE(norm3(m - executed, 0), intraCycle * (norm3(lag, 0) + norm3(mismatch, 0)) + 1e-6 * vMax)
+      ASSERT_LE(test::norm3(m - executed, 0),
+                test::kIntraCycle * (test::norm3(lag, 0) + test::norm3(mismatch, 0)) + 1e-6 * vMax)
           << "twist " << n << " cycle " << k;
-      ASSERT_LE(norm3(m - executed, 3), intraCycle * (norm3(lag, 3) + norm3(mismatch, 3)) + 1e-6 * wMax)
+      ASSERT_LE(test::norm3(m - executed, 3),
+                test::kIntraCycle * (test::norm3(lag, 3) + test::norm3(mismatch, 3)) + 1e-6 * wMax)
           << "twist " << n << " cycle " << k;
       ePrev = e;
     }
@@ -182,7 +148,7 @@ TEST_F(Tracking, StopsAtAJointLimit)
   vpColVector V(6, 0.0);
   for (int r = 3; r < 6; ++r)
     V[r] = -J[r][4];
-  V *= wMax / norm3(V, 3);
+  V *= wMax / test::norm3(V, 3);
   bool reported = false;
   const double stop = params.joints[4].qMin + params.diffIk.limitMargin;
   for (int k = 0; k < 1250; ++k) { // 5 s: 100 deg at 40 deg/s would take 2.5 s
@@ -193,7 +159,7 @@ TEST_F(Tracking, StopsAtAJointLimit)
     ASSERT_GE(robot.referenceAngles()[4], stop - 1e-9) << "cycle " << k;
   }
   EXPECT_TRUE(reported);
-  EXPECT_LT(norm3(robot.measuredToolTwist(), 3), 1e-6);
+  EXPECT_LT(test::norm3(robot.measuredToolTwist(), 3), 1e-6);
   EXPECT_NEAR(robot.jointAngles()[4], stop, 1e-4);
 }
 
@@ -208,7 +174,7 @@ TEST_F(Tracking, PassesThroughTheWristSingularity)
   vpColVector V(6, 0.0);
   for (int r = 3; r < 6; ++r)
     V[r] = -J[r][4];
-  V *= wMax / norm3(V, 3);
+  V *= wMax / test::norm3(V, 3);
   bool reported = false;
   double minSigma = INFINITY;
   for (int k = 0; k < 250; ++k) { // 1 s: 16 deg at 40 deg/s takes 0.4 s
@@ -216,9 +182,9 @@ TEST_F(Tracking, PassesThroughTheWristSingularity)
     reported |= r.reason.find("singularity") != std::string::npos;
     minSigma = std::min(minSigma, robot.lastDiffIk().sigmaMin);
     ASSERT_TRUE(finite(robot.jointAngles())) << "cycle " << k;
-    const auto [bv, bw] = twistExcessBound(robot, bounds);
-    ASSERT_LE(norm3(robot.measuredToolTwist(), 0), bv + 1e-9) << "cycle " << k; // no translation asked
-    ASSERT_LE(norm3(robot.measuredToolTwist(), 3), wMax + bw) << "cycle " << k;
+    const auto [bv, bw] = test::twistExcessBound(robot, bounds);
+    ASSERT_LE(test::norm3(robot.measuredToolTwist(), 0), bv + 1e-9) << "cycle " << k; // no translation asked
+    ASSERT_LE(test::norm3(robot.measuredToolTwist(), 3), wMax + bw) << "cycle " << k;
   }
   EXPECT_TRUE(reported);
   EXPECT_LT(minSigma, 0.1 * params.diffIk.singularThreshold);
@@ -242,7 +208,7 @@ TEST_F(Tracking, AskedForTheRotationTheAlignedWristLacksItSlows)
   vpColVector V(6, 0.0);
   for (int r = 0; r < 3; ++r)
     V[r + 3] = lost[r];
-  V *= wMax / norm3(V, 3);
+  V *= wMax / test::norm3(V, 3);
   bool slowed = false;
   for (int k = 0; k < 250; ++k) {
     const RobotStepReport r = robot.step(V, tau);
@@ -251,9 +217,9 @@ TEST_F(Tracking, AskedForTheRotationTheAlignedWristLacksItSlows)
     const JointVector qd = robot.jointSpeeds();
     for (int i = 0; i < 6; ++i)
       ASSERT_LE(std::abs(qd[i]), params.joints[i].vMax + bounds.speed[i]) << "joint " << i << " cycle " << k;
-    const auto [bv, bw] = twistExcessBound(robot, bounds);
-    ASSERT_LE(norm3(robot.measuredToolTwist(), 0), bv + 1e-9) << "cycle " << k;
-    ASSERT_LE(norm3(robot.measuredToolTwist(), 3), wMax + bw) << "cycle " << k;
+    const auto [bv, bw] = test::twistExcessBound(robot, bounds);
+    ASSERT_LE(test::norm3(robot.measuredToolTwist(), 0), bv + 1e-9) << "cycle " << k;
+    ASSERT_LE(test::norm3(robot.measuredToolTwist(), 3), wMax + bw) << "cycle " << k;
   }
   EXPECT_TRUE(slowed);
 }
@@ -270,7 +236,7 @@ TEST_F(Tracking, NonFiniteCommandBrakesToRest)
     robot.step(twist(0, INFINITY, 0, 0, 0, 0), tau);
     ASSERT_TRUE(finite(robot.jointAngles()));
   }
-  EXPECT_LT(norm3(robot.measuredToolTwist(), 0), 1e-9);
+  EXPECT_LT(test::norm3(robot.measuredToolTwist(), 0), 1e-9);
   for (double v : robot.jointSpeeds())
     EXPECT_LT(std::abs(v), 1e-6);
   // a bad cycle time is refused the same way
@@ -290,7 +256,7 @@ TEST_F(Tracking, PushedOutOfTheWorkspaceItStopsAtTheBoundary)
     ASSERT_TRUE(finite(robot.jointAngles())) << "cycle " << k;
   }
   EXPECT_TRUE(slowed);
-  EXPECT_LT(norm3(robot.measuredToolTwist(), 0), 0.1 * vMax);
+  EXPECT_LT(test::norm3(robot.measuredToolTwist(), 0), 0.1 * vMax);
 }
 
 } // namespace
