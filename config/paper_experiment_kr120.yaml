@@ -25,8 +25,10 @@ poses:
   initial_cMh: [0.11, 0.005, 0.9, 0, 8, 27]  # the hole seen from the camera at the start (Sec. IV)
   desired_cMh: [0, 0.15, 0.6, 0, 0, 0]       # ... at the goal: 0.6 m ahead, 0.15 m beside the optical axis
   cMt: [0, 0.15, 0, 0, 0, 0]                 # the tool in the camera frame: its axis 0.15 m beside the camera's
-  wMh: [2.5, 0, 1.2, -90, 0, -90]            # the hole in the world (= robot base) frame: a wall 2.5 m ahead of
-                                             # the base, hole 1.2 m high, z_h along x_w into the wall, y_h down
+  wMh: [2.4, 0, 0.6, -90, 0, -90]            # the hole in the world (= robot base) frame: a wall 2.4 m ahead of the
+                                             # base, hole 0.6 m high, z_h along x_w into the wall, y_h down. Chosen
+                                             # so that the wrist stays bent (A5 within -73..-21 deg on the way) and
+                                             # far from its A5 = 0 singularity
 
 robot:               # the simulated KUKA KR120 R2500 pro (Simbody); "robot: kr120" alone takes the defaults
   type: kr120
