@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// The simulated KR120 alone at tau = 4 ms: simulated seconds per wall-clock second (target >= 50 on one core),
+// The simulated KR120 alone at tau = 4 ms: simulated seconds per CPU second of one core (target >= 50; equal to wall-clock time on an idle core),
 // and the cost of one differential-IK step, next to a bare forward-kinematics query as the baseline.
 #include <cmath>
 
@@ -45,7 +45,7 @@ void robotStep(benchmark::State &state, const std::string &integrator)
     RobotStepReport r = robot.step(twistAt(cycle++), tau);
     benchmark::DoNotOptimize(r);
   }
-  state.counters["sim_s_per_wall_s"] =
+  state.counters["sim_s_per_cpu_s"] =
       benchmark::Counter(tau * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
