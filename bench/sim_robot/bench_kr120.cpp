@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// The simulated KR120 alone at tau = 4 ms: simulated seconds per CPU second of one core (target >= 50; equal to wall-clock time on an idle core),
+// The simulated KR120 alone at tau = 4 ms: simulated seconds per CPU second of one core (target >= 50; the same as
+// per wall-clock second on an idle core),
 // and the cost of one differential-IK step, next to a bare forward-kinematics query as the baseline.
 #include <cmath>
 
