@@ -9,6 +9,8 @@ add_library(p2pvs_app STATIC
   Campaign.cpp
   CampaignCommand.cpp
   ConvergenceTracker.cpp
+  Kr120Config.cpp
+  Kr120Setup.cpp
   KukaPose.cpp
   MeasurementTracker.cpp
   Plots.cpp

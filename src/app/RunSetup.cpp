@@ -3,6 +3,7 @@
 
 #include <p2pvs/sim/KinematicRobot.h>
 
+#include "Kr120Setup.h"
 #include "ServoLoop.h"
 
 namespace p2pvs
@@ -12,6 +13,8 @@ std::unique_ptr<Robot> makeRobot(const ServoConfig &c)
 {
   if (c.robot == "kinematic")
     return std::make_unique<KinematicRobot>(ServoLoop::initialWMt(c));
+  if (c.robot == "kr120")
+    return makeKr120Robot(c);
   throw ConfigError(c.file + ": key 'robot': '" + c.robot + "' is not available in this build");
 }
 
