@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-2.0-or-later
-"""Plots of a p2pvs servo run, like the paper's Figs. 7, 8 and 9, plus the speeds against their limits.
+"""Plots of a p2pvs servo run, like the paper's Figs. 7, 8 and 9, plus the speeds against their limits
+(and, for robot: kr120, the joint angles against their limits and the servo's tracking errors).
 
 Usage: plot_servo.py OUT_DIR   (reads OUT_DIR/log.csv and OUT_DIR/summary.json, writes OUT_DIR/*.png)
 """
@@ -97,7 +98,47 @@ def main():
         a2.set_yscale("symlog", linthresh=1.0)
         finish(fig, a2, out / "accelerations.png", "")
 
-    print(f"wrote {out}/errors.png, translations.png, rotations.png, speeds.png, accelerations.png")
+    written = ["errors.png", "translations.png", "rotations.png", "speeds.png"]
+    if "acc_norm" in d.dtype.names:
+        written.append("accelerations.png")
+    if "kr120" in s and "A1" in d.dtype.names:
+        plot_kr120(out, d, s, setup)
+        written += ["joints.png", "tracking.png"]
+    print(f"wrote {out}/" + ", ".join(written))
+
+
+def plot_kr120(out, d, s, setup):
+    """The KR120's joint angles against their limits, and the joint servo's tracking errors."""
+    t = d["t"]
+    joints = s["kr120"]["joints"]
+    fig, axes = plt.subplots(2, 3, figsize=(11, 6), sharex=True)
+    for ax, j in zip(axes.flat, joints):
+        ax.plot(t, d[j["name"]], label=j["name"])
+        ax.axhline(j["min"], color="r", ls="--", lw=1, label="limits")
+        ax.axhline(j["max"], color="r", ls="--", lw=1)
+        ax.set_ylabel(f"{j['name']} [deg]")
+        ax.grid(True, alpha=0.3)
+        ax.set_title(f"{j['name']}: closest {j['min_margin']:.1f} deg to a limit", fontsize=9)
+    for ax in axes[1]:
+        ax.set_xlabel("t [s]")
+    axes.flat[0].legend(loc="best", fontsize=8)
+    crossed = "a limit was CROSSED" if s["kr120"]["limit_crossed"] else "no limit crossed"
+    fig.suptitle(f"KR120 joint angles against their limits ({crossed})\n{setup}")
+    fig.tight_layout()
+    fig.savefig(out / "joints.png", dpi=110)
+    plt.close(fig)
+
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    for j in joints:
+        a1.plot(t, d[j["name"] + "_err"], label=j["name"])
+    a1.set_ylabel("joint tracking error [deg]")
+    a1.grid(True, alpha=0.3)
+    a1.legend(loc="best", ncol=3, fontsize=8)
+    a1.set_title(f"KR120 joint servo: reference minus simulated\n{setup}")
+    a2.plot(t, d["track_pos"], label="tool position [mm]")
+    a2.plot(t, d["track_ang"], label="tool angle [deg]")
+    a2.set_ylabel("tool tracking error")
+    finish(fig, a2, out / "tracking.png", "")
 
 
 if __name__ == "__main__":
