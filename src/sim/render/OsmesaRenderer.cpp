@@ -1,0 +1,247 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include <p2pvs/sim/OsmesaRenderer.h>
+
+#include <stdexcept>
+
+#include <GL/osmesa.h>
+
+#include <p2pvs/sim/Mesh.h>
+
+#include "GlApi.h"
+
+namespace p2pvs
+{
+
+namespace
+{
+
+void toGl(const vpHomogeneousMatrix &M, GLdouble out[16])
+{
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      out[4 * c + r] = M[r][c];
+}
+
+/*!
+  Maps the ViSP camera frame straight to clip space, so window row v is image row v. OpenGL's window origin is
+  at the bottom, so memory row 0 is image row 0 and nothing needs flipping after read-back; the price is a mirrored
+  winding (glFrontFace(GL_CW)). Pixel i's centre is at window coordinate i + 0.5, hence the + 0.5.
+*/
+void projection(const CameraModel &cam, GLdouble out[16])
+{
+  const double W = cam.width, H = cam.height, n = OsmesaRenderer::nearPlane, f = OsmesaRenderer::farPlane;
+  const vpCameraParameters &k = cam.intrinsics;
+  for (int i = 0; i < 16; ++i)
+    out[i] = 0;
+  out[0] = 2 * k.get_px() / W;
+  out[8] = 2 * (k.get_u0() + 0.5) / W - 1;
+  out[5] = 2 * k.get_py() / H;
+  out[9] = 2 * (k.get_v0() + 0.5) / H - 1;
+  out[10] = (f + n) / (f - n);
+  out[14] = -2 * f * n / (f - n);
+  out[11] = 1; // w_clip = z_c: the camera looks along +z
+}
+
+} // namespace
+
+struct OsmesaRenderer::Impl {
+  Scene scene;
+  CameraModel camera;
+  OSMesaContext context = nullptr;
+  GlApi gl;
+  std::vector<std::uint8_t> rgba;
+  std::vector<GLuint> rawDepth;
+  GLuint staticList = 0, boxList = 0, cylinderList = 0;
+
+  void makeCurrent()
+  {
+    if (!OSMesaMakeCurrent(context, rgba.data(), GL_UNSIGNED_BYTE, camera.width, camera.height))
+      throw std::runtime_error("OSMesaMakeCurrent failed");
+  }
+
+  void drawMesh(const Mesh &mesh, bool withColour)
+  {
+    if (withColour)
+      gl.Color4f(mesh.colour.r, mesh.colour.g, mesh.colour.b, 1.0f);
+    gl.VertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
+    gl.NormalPointer(GL_FLOAT, 0, mesh.normals.data());
+    gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.vertexCount()));
+  }
+
+  void drawPrimitive(const Primitive &p)
+  {
+    vpHomogeneousMatrix S;
+    S[0][0] = p.sizeX;
+    S[1][1] = p.sizeY;
+    S[2][2] = p.sizeZ;
+    GLdouble m[16];
+    toGl(p.wMp * S, m);
+    gl.PushMatrix();
+    gl.MultMatrixd(m);
+    gl.Color4f(p.colour.r, p.colour.g, p.colour.b, 1.0f);
+    gl.CallList(p.shape == Primitive::Shape::Box ? boxList : cylinderList);
+    gl.PopMatrix();
+  }
+
+  void setUpState()
+  {
+    gl.Viewport(0, 0, camera.width, camera.height);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.FrontFace(GL_CW);
+    gl.ShadeModel(GL_SMOOTH);
+    gl.Enable(GL_NORMALIZE); // primitives are scaled unit meshes
+    gl.Enable(GL_LIGHTING);
+    gl.Enable(GL_LIGHT0);
+    // A light on the camera, and a grey ambient so that grazing surfaces are not black.
+    const GLfloat ambient[4] = {0.3f, 0.3f, 0.3f, 1.0f}, white[4] = {0.75f, 0.75f, 0.75f, 1.0f}, none[4] = {0, 0, 0, 0},
+                  atCamera[4] = {0, 0, 0, 1};
+    gl.LightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+    gl.Lightfv(GL_LIGHT0, GL_DIFFUSE, white);
+    gl.Lightfv(GL_LIGHT0, GL_AMBIENT, none);
+    gl.Lightfv(GL_LIGHT0, GL_SPECULAR, none);
+    gl.MatrixMode(GL_MODELVIEW);
+    gl.LoadIdentity();
+    gl.Lightfv(GL_LIGHT0, GL_POSITION, atCamera);
+    // Back faces get zero alpha: a pixel whose nearest surface is a back face looks from inside matter.
+    gl.LightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    gl.Materialfv(GL_BACK, GL_AMBIENT, none);
+    gl.Materialfv(GL_BACK, GL_DIFFUSE, none);
+    gl.Materialfv(GL_BACK, GL_SPECULAR, none);
+    gl.Materialfv(GL_BACK, GL_EMISSION, none);
+    gl.Materialfv(GL_FRONT, GL_SPECULAR, none);
+    gl.Enable(GL_COLOR_MATERIAL);
+    gl.ColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
+    gl.EnableClientState(GL_VERTEX_ARRAY);
+    gl.EnableClientState(GL_NORMAL_ARRAY);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    GLdouble p[16];
+    projection(camera, p);
+    gl.MatrixMode(GL_PROJECTION);
+    gl.LoadMatrixd(p);
+    gl.MatrixMode(GL_MODELVIEW);
+  }
+
+  void buildLists()
+  {
+    boxList = gl.GenLists(3);
+    cylinderList = boxList + 1;
+    staticList = boxList + 2;
+    const Mesh box = unitBoxMesh(), cylinder = unitCylinderMesh();
+    gl.NewList(boxList, GL_COMPILE);
+    drawMesh(box, false);
+    gl.EndList();
+    gl.NewList(cylinderList, GL_COMPILE);
+    drawMesh(cylinder, false);
+    gl.EndList();
+    const Mesh wall = wallMesh(scene.wall, scene.holes);
+    gl.NewList(staticList, GL_COMPILE);
+    drawMesh(wall, true);
+    if (scene.floor.enabled)
+      drawMesh(floorMesh(scene.floor), true);
+    for (const Primitive &p : scene.clutter)
+      drawPrimitive(p);
+    gl.EndList();
+  }
+};
+
+OsmesaRenderer::OsmesaRenderer(const Scene &scene, const CameraModel &camera) : m(std::make_unique<Impl>())
+{
+  validate(scene);
+  if (camera.width == 0 || camera.height == 0)
+    throw std::invalid_argument("renderer: empty image size");
+  m->scene = scene;
+  m->camera = camera;
+  m->rgba.resize(4u * camera.width * camera.height);
+  m->rawDepth.resize(static_cast<size_t>(camera.width) * camera.height);
+  m->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  if (!m->context)
+    throw std::runtime_error("OSMesaCreateContextExt failed");
+  m->makeCurrent();
+  m->gl.load();
+  m->setUpState();
+  m->buildLists();
+}
+
+OsmesaRenderer::~OsmesaRenderer()
+{
+  if (m && m->context)
+    OSMesaDestroyContext(m->context);
+}
+
+void OsmesaRenderer::setExtras(const std::vector<Primitive> &extras)
+{
+  Scene next = m->scene;
+  next.extras = extras;
+  validate(next);
+  m->scene.extras = extras;
+}
+
+const CameraModel &OsmesaRenderer::camera() const
+{
+  return m->camera;
+}
+const Scene &OsmesaRenderer::scene() const
+{
+  return m->scene;
+}
+
+std::string OsmesaRenderer::glRenderer() const
+{
+  m->makeCurrent();
+  const GLubyte *s = m->gl.GetString(GL_RENDERER);
+  return s ? reinterpret_cast<const char *>(s) : "";
+}
+
+IdealFrame OsmesaRenderer::render(const vpHomogeneousMatrix &wMc, bool withColour)
+{
+  IdealFrame frame;
+  render(wMc, frame, withColour);
+  return frame;
+}
+
+void OsmesaRenderer::render(const vpHomogeneousMatrix &wMc, IdealFrame &out, bool withColour)
+{
+  const unsigned int W = m->camera.width, H = m->camera.height;
+  const size_t N = static_cast<size_t>(W) * H;
+  out.width = W;
+  out.height = H;
+  out.depth.assign(N, 0.0f);
+  out.rgb.assign(withColour ? 3 * N : 0, 0);
+  // Within the near plane of a face, clipping would let a camera inside matter see out: ask the geometry.
+  if (insideSolid(m->scene, wMc.getTranslationVector()))
+    return;
+
+  m->makeCurrent();
+  GlApi &gl = m->gl;
+  gl.ClearColor(0.55f, 0.65f, 0.75f, 1.0f);
+  gl.ClearDepth(1.0);
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  GLdouble view[16];
+  toGl(wMc.inverse(), view);
+  gl.LoadMatrixd(view);
+  gl.CallList(m->staticList);
+  for (const Primitive &p : m->scene.extras)
+    m->drawPrimitive(p);
+  gl.Finish();
+  gl.ReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, m->rawDepth.data());
+
+  // Inverse of the projection's depth mapping, in double: d = f (z - n) / (z (f - n)).
+  const double n = nearPlane, f = farPlane, scale = 1.0 / 4294967295.0;
+  const std::uint8_t *rgba = m->rgba.data();
+  for (size_t i = 0; i < N; ++i) {
+    const GLuint raw = m->rawDepth[i];
+    if (raw != 0xFFFFFFFFu && rgba[4 * i + 3] != 0) {
+      const double d = raw * scale;
+      out.depth[i] = static_cast<float>(f * n / (f - d * (f - n)));
+    }
+  }
+  if (withColour)
+    for (size_t i = 0; i < N; ++i) {
+      out.rgb[3 * i] = rgba[4 * i];
+      out.rgb[3 * i + 1] = rgba[4 * i + 1];
+      out.rgb[3 * i + 2] = rgba[4 * i + 2];
+    }
+}
+
+} // namespace p2pvs

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+#include <p2pvs/sim/CameraModel.h>
+#include <p2pvs/sim/Scene.h>
+
+namespace p2pvs
+{
+
+/*!
+  Renders a Scene offscreen on the CPU (OSMesa, llvmpipe): colour and exact metric depth from any camera pose.
+  The static part of the scene is meshed once, at construction; extras (a robot's links) are unit meshes drawn
+  with their current poses. Not thread-safe; several renderers may coexist in one thread.
+*/
+class OsmesaRenderer
+{
+public:
+  OsmesaRenderer(const Scene &scene, const CameraModel &camera);
+  ~OsmesaRenderer();
+  OsmesaRenderer(const OsmesaRenderer &) = delete;
+  OsmesaRenderer &operator=(const OsmesaRenderer &) = delete;
+
+  //! Replaces the scene's extras (poses, sizes, colours) for the next frames; cheap, nothing is re-meshed.
+  void setExtras(const std::vector<Primitive> &extras);
+
+  //! Renders from camera pose wMc into out (reusing its storage). With withColour false, out.rgb is left empty.
+  void render(const vpHomogeneousMatrix &wMc, IdealFrame &out, bool withColour = true);
+  IdealFrame render(const vpHomogeneousMatrix &wMc, bool withColour = true);
+
+  const CameraModel &camera() const;
+  const Scene &scene() const;
+  //! GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
+  std::string glRenderer() const;
+
+  //! Near and far clipping distances (m): depth is exact between them, and nothing is drawn outside.
+  static constexpr double nearPlane = 0.02;
+  static constexpr double farPlane = 20.0;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> m;
+};
+
+} // namespace p2pvs

@@ -1,0 +1,200 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <p2pvs/sim/D435.h>
+#include <p2pvs/sim/OsmesaRenderer.h>
+
+#include "RenderTestGeometry.h"
+
+using namespace p2pvs;
+using namespace p2pvs::test;
+
+namespace
+{
+
+const double deg = M_PI / 180.0;
+
+float depthAt(const IdealFrame &f, unsigned int u, unsigned int v)
+{
+  return f.depth[static_cast<size_t>(v) * f.width + u];
+}
+
+void expectPlane(const CameraModel &cam, const vpHomogeneousMatrix &wMc)
+{
+  // Wide enough that grazing rays at the frame's edge still meet it before the far plane.
+  OsmesaRenderer renderer(wallScene(false, 0, 0, 30.0), cam);
+  const IdealFrame f = renderer.render(wMc);
+  double worst = 0;
+  size_t hits = 0;
+  for (unsigned int v = 0; v < cam.height; ++v)
+    for (unsigned int u = 0; u < cam.width; ++u) {
+      const double z = planeHit(pixelRay(cam, wMc, u, v));
+      ASSERT_GT(z, 0) << "the test wants the plane to fill the frame";
+      worst = std::max(worst, std::fabs(depthAt(f, u, v) - z));
+      ++hits;
+    }
+  EXPECT_EQ(hits, static_cast<size_t>(cam.width) * cam.height);
+  EXPECT_LT(worst, 0.5e-3) << "worst depth error (m)";
+}
+
+} // namespace
+
+TEST(OsmesaRenderer, RunsOnLlvmpipe)
+{
+  OsmesaRenderer renderer(wallScene(false), d435Camera());
+  EXPECT_NE(renderer.glRenderer().find("llvmpipe"), std::string::npos) << renderer.glRenderer();
+}
+
+TEST(OsmesaRenderer, FrontoParallelPlaneDepthIsExact)
+{
+  expectPlane(d435Camera(), facing(0.9));
+}
+
+TEST(OsmesaRenderer, TiltedPlaneDepthIsExactAtSeveralDistances)
+{
+  expectPlane(d435Camera(), facing(0.6, 0.05, -0.02, 10 * deg, -20 * deg));
+  expectPlane(d435Camera(), facing(1.5, -0.2, 0.1, -15 * deg, 25 * deg));
+  expectPlane(d435Camera(D435Mode::Depth640x480), facing(2.8, 0.0, 0.0, 5 * deg, 30 * deg));
+}
+
+TEST(OsmesaRenderer, AKnownPointProjectsWhereTheIntrinsicsSay)
+{
+  const CameraModel cam = d435Camera();
+  const vpHomogeneousMatrix wMc = facing(1.0);
+  // Thin plates parallel to the image plane: their images are squares centred on the projection of their centre.
+  const double X[] = {0.0, 0.31, -0.27, 0.12}, Y[] = {0.0, 0.17, -0.2, -0.05}, Z[] = {0.8, 0.7, 0.6, 0.5};
+  for (int k = 0; k < 4; ++k) {
+    Scene s = wallScene(false);
+    Primitive plate;
+    plate.wMp = vpHomogeneousMatrix(X[k], Y[k], -1.0 + Z[k], 0, 0, 0);
+    plate.sizeX = plate.sizeY = 0.03;
+    plate.sizeZ = 0.0005;
+    s.clutter.push_back(plate);
+    OsmesaRenderer renderer(s, cam);
+    const IdealFrame f = renderer.render(wMc);
+    double su = 0, sv = 0, n = 0;
+    for (unsigned int v = 0; v < f.height; ++v)
+      for (unsigned int u = 0; u < f.width; ++u)
+        if (depthAt(f, u, v) < 0.95) {
+          su += u;
+          sv += v;
+          n += 1;
+        }
+    const double zFront = Z[k] - 0.5 * plate.sizeZ;
+    ASSERT_GT(n, 50);
+    EXPECT_NEAR(su / n, cam.intrinsics.get_px() * X[k] / zFront + cam.intrinsics.get_u0(), 0.5) << "plate " << k;
+    EXPECT_NEAR(sv / n, cam.intrinsics.get_py() * Y[k] / zFront + cam.intrinsics.get_v0(), 0.5) << "plate " << k;
+    // And the plate's pixel count is its projected area.
+    const double side = cam.intrinsics.get_px() * plate.sizeX / zFront;
+    EXPECT_NEAR(n, side * side, 2 * 2 * side) << "plate " << k;
+  }
+}
+
+TEST(OsmesaRenderer, HoleIsDeeperThanTheWallByItsGeometry)
+{
+  const CameraModel cam = d435Camera();
+  const double D = 0.9;
+  const Hole hole = wallScene(true).holes[0];
+  const double r = 0.5 * hole.diameter, L = hole.depth;
+  for (double offset : {0.0, 0.04}) {
+    Scene s = wallScene(true, offset, -offset);
+    OsmesaRenderer renderer(s, cam);
+    const vpHomogeneousMatrix wMc = facing(D);
+    const IdealFrame f = renderer.render(wMc);
+    double worst = 0;
+    for (unsigned int v = 0; v < cam.height; ++v)
+      for (unsigned int u = 0; u < cam.width; ++u) {
+        const double z = wallWithBoreHit(pixelRay(cam, wMc, u, v), offset, -offset, r, L);
+        // Pixels on the mouth's and the bottom's rims depend on the polygon: skip where a neighbour disagrees.
+        const double zl = wallWithBoreHit(pixelRay(cam, wMc, u - 1, v), offset, -offset, r, L);
+        const double zr = wallWithBoreHit(pixelRay(cam, wMc, u + 1, v), offset, -offset, r, L);
+        const double zu = wallWithBoreHit(pixelRay(cam, wMc, u, v - 1), offset, -offset, r, L);
+        const double zd = wallWithBoreHit(pixelRay(cam, wMc, u, v + 1), offset, -offset, r, L);
+        if (std::fabs(zl - z) > 0.01 || std::fabs(zr - z) > 0.01 || std::fabs(zu - z) > 0.01 ||
+            std::fabs(zd - z) > 0.01)
+          continue;
+        worst = std::max(worst, std::fabs(depthAt(f, u, v) - z));
+      }
+    EXPECT_LT(worst, 0.5e-3) << "offset " << offset;
+    // Looking into the bore's mouth from its axis, the centre pixel sees the bottom.
+    const double uc = cam.intrinsics.get_px() * offset / D + cam.intrinsics.get_u0();
+    const double vc = cam.intrinsics.get_py() * -offset / D + cam.intrinsics.get_v0();
+    EXPECT_NEAR(depthAt(f, std::lround(uc), std::lround(vc)), D + L, 0.5e-3);
+    // The mouth is a circle parallel to the image: its image diameter is fx D / z; every ray through it goes deeper.
+    int inside = 0;
+    for (unsigned int u = 0; u < cam.width; ++u)
+      inside += depthAt(f, u, std::lround(vc)) > D + 1e-3;
+    EXPECT_NEAR(inside, cam.intrinsics.get_px() * hole.diameter / D, 1.0) << "offset " << offset;
+  }
+}
+
+TEST(OsmesaRenderer, TiltedBoreSeenAlongItsAxis)
+{
+  const CameraModel cam = d435Camera();
+  Scene s = wallScene(false);
+  Hole h;
+  h.wMh = holeOnWall(s.wall, 0.1, 0.05, 12 * deg, -8 * deg);
+  s.holes.push_back(h);
+  OsmesaRenderer renderer(s, cam);
+  // The camera on the bore's axis, 0.7 m out, looking down it: the centre pixel sees the bottom centre.
+  const vpHomogeneousMatrix wMc = h.wMh * vpHomogeneousMatrix(0, 0, -0.7, 0, 0, 0);
+  const IdealFrame f = renderer.render(wMc);
+  EXPECT_NEAR(depthAt(f, 424, 240), 0.7 + h.depth, 0.5e-3);
+}
+
+TEST(OsmesaRenderer, SeesNothingWithTheWallBehind)
+{
+  OsmesaRenderer renderer(wallScene(true), d435Camera());
+  const IdealFrame f = renderer.render(facing(0.9, 0, 0, 0, M_PI));
+  for (float z : f.depth)
+    ASSERT_EQ(z, 0.0f);
+}
+
+TEST(OsmesaRenderer, SeesNothingFromInsideTheWall)
+{
+  OsmesaRenderer renderer(wallScene(true, 0.2, 0.0), d435Camera());
+  // Deep inside, just behind the front face looking out (closer than the near plane), and looking sideways.
+  for (const vpHomogeneousMatrix &wMc :
+       {facing(-0.15), facing(-0.005, 0, 0, 0, M_PI), facing(-0.1, -0.1, 0.0, 0, 0.5 * M_PI), facing(-0.29)}) {
+    const IdealFrame f = renderer.render(wMc);
+    size_t nonZero = 0;
+    for (float z : f.depth)
+      nonZero += z != 0.0f;
+    EXPECT_EQ(nonZero, 0u) << wMc;
+  }
+}
+
+TEST(OsmesaRenderer, ClippedFrontFacesDoNotLetTheCameraSeeThroughMatter)
+{
+  // 1 cm from the wall the front face is inside the near plane: the rays go on into the slab and meet only back
+  // faces (the slab's back, the bore from outside), which read as no depth rather than as a far surface.
+  OsmesaRenderer renderer(wallScene(true, 0.05, 0.0), d435Camera());
+  const IdealFrame f = renderer.render(facing(0.01));
+  for (float z : f.depth)
+    ASSERT_EQ(z, 0.0f);
+}
+
+TEST(OsmesaRenderer, ACameraInTheBoreSeesItsBottom)
+{
+  OsmesaRenderer renderer(wallScene(true), d435Camera());
+  const IdealFrame f = renderer.render(facing(-0.05));
+  EXPECT_NEAR(depthAt(f, 424, 240), 0.1, 0.5e-3);
+}
+
+TEST(OsmesaRenderer, ExtrasMoveWithoutRemeshing)
+{
+  OsmesaRenderer renderer(wallScene(false), d435Camera());
+  Primitive link;
+  link.shape = Primitive::Shape::Cylinder;
+  link.sizeX = link.sizeY = 0.1;
+  link.sizeZ = 0.5;
+  for (double z : {-0.5, -0.3}) {
+    link.wMp = vpHomogeneousMatrix(0, 0, z, 0, 0, 0);
+    renderer.setExtras({link});
+    const IdealFrame f = renderer.render(facing(1.0));
+    // Seen end-on, the cylinder's near cap is at z_w = z - 0.25, i.e. 1 + z - 0.25 from the camera.
+    EXPECT_NEAR(depthAt(f, 424, 240), 1.0 + z - 0.25, 0.5e-3);
+  }
+}
