@@ -1,0 +1,164 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Milliseconds per 848x480 D435 depth frame (render + read-back + sensor model) of the paper's scene with a
+// stand-in robot arm in view, against baselines measured in the same run: the ideal depth alone (render and
+// read-back) and the sensor model alone. llvmpipe rasterises on the calling thread (LP_NUM_THREADS=0) unless
+// the environment says otherwise, so that the figure is for one core; pin it with taskset -c 0.
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <string>
+
+#include <benchmark/benchmark.h>
+
+#include <p2pvs/sim/D435.h>
+#include <p2pvs/sim/OsmesaRenderer.h>
+
+using namespace p2pvs;
+
+namespace
+{
+
+const double deg = M_PI / 180.0;
+
+//! Wall in front of a robot base at the origin (world z up), hole at the paper's 0.9 m stand-off.
+struct PaperView {
+  Scene scene;
+  vpHomogeneousMatrix wMc;
+  std::vector<Primitive> arm;
+
+  PaperView()
+  {
+    // The wall's front face is vertical, facing -x_w, 2 m ahead of the robot; s has z_s along +x_w, y_s down.
+    scene.wall.wMs = vpHomogeneousMatrix(2.0, 0.0, 1.0, 0, 0, 0) * vpHomogeneousMatrix(0, 0, 0, 0, M_PI / 2, 0) *
+                     vpHomogeneousMatrix(0, 0, 0, 0, 0, -M_PI / 2);
+    scene.wall.width = 1.2;
+    scene.wall.height = 1.0;
+    Hole hole;
+    hole.wMh = holeOnWall(scene.wall, 0.0, 0.0);
+    scene.holes.push_back(hole);
+    Primitive box;
+    box.wMp = vpHomogeneousMatrix(1.6, 0.45, 0.2, 0, 0, 0.4);
+    box.sizeX = box.sizeY = box.sizeZ = 0.3;
+    scene.clutter.push_back(box);
+    // The paper's initial pose: cMh = (0.11, 0.005, 0.9, 0, 8, 27) in KUKA's Rz Ry Rx.
+    vpRotationMatrix R = vpRotationMatrix(vpRzyxVector(0, 8 * deg, 27 * deg));
+    const vpHomogeneousMatrix cMh(vpTranslationVector(0.11, 0.005, 0.9), R);
+    wMc = hole.wMh * cMh.inverse();
+    // A stand-in arm: a few links between the base and the camera, some of them in view.
+    const vpTranslationVector c = wMc.getTranslationVector();
+    for (int k = 0; k < 8; ++k) {
+      Primitive link;
+      link.shape = k % 2 ? Primitive::Shape::Cylinder : Primitive::Shape::Box;
+      const double t = (k + 0.5) / 8.0;
+      link.wMp = vpHomogeneousMatrix(t * (c[0] - 0.1), t * c[1] + 0.1, 0.7 + t * (c[2] - 0.7) - 0.1, 0.2 * k, 0.3, 0);
+      link.sizeX = link.sizeY = 0.18;
+      link.sizeZ = 0.4;
+      arm.push_back(link);
+    }
+  }
+};
+
+PaperView &view()
+{
+  static PaperView v;
+  return v;
+}
+
+void BM_IdealDepth(benchmark::State &state)
+{
+  OsmesaRenderer renderer(view().scene, d435Camera());
+  IdealFrame frame;
+  for (auto _ : state) {
+    renderer.setExtras(view().arm);
+    renderer.render(view().wMc, frame, false);
+    benchmark::DoNotOptimize(frame.depth.data());
+  }
+}
+
+void BM_IdealDepthAndColour(benchmark::State &state)
+{
+  OsmesaRenderer renderer(view().scene, d435Camera());
+  IdealFrame frame;
+  for (auto _ : state) {
+    renderer.setExtras(view().arm);
+    renderer.render(view().wMc, frame, true);
+    benchmark::DoNotOptimize(frame.rgb.data());
+  }
+}
+
+void BM_SensorModelOnly(benchmark::State &state)
+{
+  OsmesaRenderer renderer(view().scene, d435Camera());
+  renderer.setExtras(view().arm);
+  const IdealFrame frame = renderer.render(view().wMc, false);
+  D435Model model(d435Camera());
+  DepthImage depth;
+  for (auto _ : state) {
+    model.apply(frame, depth);
+    benchmark::DoNotOptimize(depth.mm.data());
+  }
+}
+
+void BM_D435Frame(benchmark::State &state)
+{
+  OsmesaRenderer renderer(view().scene, d435Camera());
+  D435Model model(d435Camera());
+  IdealFrame frame;
+  DepthImage depth;
+  size_t valid = 0;
+  for (auto _ : state) {
+    renderer.setExtras(view().arm);
+    renderer.render(view().wMc, frame, false);
+    model.apply(frame, depth);
+    benchmark::DoNotOptimize(depth.mm.data());
+  }
+  for (std::uint16_t d : depth.mm)
+    valid += d > 0;
+  state.counters["valid_px"] = static_cast<double>(valid);
+}
+
+BENCHMARK(BM_IdealDepth)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IdealDepthAndColour)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SensorModelOnly)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_D435Frame)->Unit(benchmark::kMillisecond);
+
+//! Prints as usual and keeps each benchmark's real time for the ratios.
+class RatioReporter : public benchmark::ConsoleReporter
+{
+public:
+  std::map<std::string, double> ms;
+  void ReportRuns(const std::vector<Run> &runs) override
+  {
+    for (const Run &r : runs)
+      if (r.run_type == Run::RT_Iteration)
+        ms[r.benchmark_name()] = r.GetAdjustedRealTime(); // in the benchmark's unit, ms here
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+  setenv("LP_NUM_THREADS", "0", 0);
+  benchmark::Initialize(&argc, argv);
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  {
+    OsmesaRenderer probe(view().scene, d435Camera());
+    std::printf("\nrenderer: %s, LP_NUM_THREADS=%s\n", probe.glRenderer().c_str(), std::getenv("LP_NUM_THREADS"));
+  }
+  auto &ms = reporter.ms;
+  if (ms.count("BM_D435Frame") && ms.count("BM_IdealDepth") && ms.count("BM_SensorModelOnly")) {
+    std::printf("D435 frame %.2f ms (target <= 10 ms): %.2fx the ideal depth (%.2f ms), sensor model alone %.2f ms\n",
+                ms["BM_D435Frame"], ms["BM_D435Frame"] / ms["BM_IdealDepth"], ms["BM_IdealDepth"],
+                ms["BM_SensorModelOnly"]);
+  }
+  if (ms.count("BM_IdealDepthAndColour") && ms.count("BM_IdealDepth"))
+    std::printf("colour costs %.2fx the depth-only render\n", ms["BM_IdealDepthAndColour"] / ms["BM_IdealDepth"]);
+  benchmark::Shutdown();
+  return 0;
+}
