@@ -47,15 +47,20 @@ struct PaperView {
     vpRotationMatrix R = vpRotationMatrix(vpRzyxVector(0, 8 * deg, 27 * deg));
     const vpHomogeneousMatrix cMh(vpTranslationVector(0.11, 0.005, 0.9), R);
     wMc = hole.wMh * cMh.inverse();
-    // A stand-in arm: a few links between the base and the camera, some of them in view.
-    const vpTranslationVector c = wMc.getTranslationVector();
+    // A stand-in arm: links behind the camera and, as on the real cell, the tool beside the optical axis
+    // (cMt = (0, 0.15, 0), REFERENCE.md section 1) reaching into the bottom of the image.
+    const vpHomogeneousMatrix cMp[] = {
+        vpHomogeneousMatrix(0, 0.15, 0.22, 0, 0, 0),    vpHomogeneousMatrix(0, 0.15, -0.1, 0, 0, 0),
+        vpHomogeneousMatrix(0, 0.0, -0.3, 0, 0, 0),     vpHomogeneousMatrix(0, 0.0, -0.55, 0.3, 0, 0),
+        vpHomogeneousMatrix(0, 0.2, -0.9, 0.6, 0, 0),   vpHomogeneousMatrix(0.1, 0.5, -1.1, 0.8, 0, 0),
+        vpHomogeneousMatrix(0.1, 0.9, -1.3, 1.0, 0, 0), vpHomogeneousMatrix(0.1, 1.2, -1.4, 1.2, 0, 0)};
     for (int k = 0; k < 8; ++k) {
       Primitive link;
-      link.shape = k % 2 ? Primitive::Shape::Cylinder : Primitive::Shape::Box;
-      const double t = (k + 0.5) / 8.0;
-      link.wMp = vpHomogeneousMatrix(t * (c[0] - 0.1), t * c[1] + 0.1, 0.7 + t * (c[2] - 0.7) - 0.1, 0.2 * k, 0.3, 0);
-      link.sizeX = link.sizeY = 0.18;
-      link.sizeZ = 0.4;
+      link.shape = k % 2 ? Primitive::Shape::Box : Primitive::Shape::Cylinder;
+      link.wMp = wMc * cMp[k];
+      link.sizeX = link.sizeY = k == 0 ? 0.03 : 0.16;
+      link.sizeZ = k == 0 ? 0.4 : 0.35;
+      link.colour = {0.9, 0.45, 0.1}; // KUKA orange
       arm.push_back(link);
     }
   }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace p2pvs
 {
@@ -60,18 +61,29 @@ void writeColourPng(const std::string &path, const IdealFrame &frame)
 
 void writeDepthPreviewPng(const std::string &path, const DepthImage &depth)
 {
-  std::uint16_t lo = std::numeric_limits<std::uint16_t>::max(), hi = 0;
+  // Stretch between the 1st and 99th percentiles of the valid depths, so that a far floor does not flatten the
+  // few centimetres of a hole; colour-mapped, because grey levels hide such steps.
+  std::vector<std::uint16_t> valid;
   for (std::uint16_t d : depth.mm)
-    if (d > 0) {
-      lo = std::min(lo, d);
-      hi = std::max(hi, d);
-    }
-  cv::Mat m(depth.height, depth.width, CV_8UC1, cv::Scalar(0));
-  const double span = hi > lo ? hi - lo : 1.0;
+    if (d > 0)
+      valid.push_back(d);
+  double lo = 0, hi = 1;
+  if (!valid.empty()) {
+    std::nth_element(valid.begin(), valid.begin() + valid.size() / 100, valid.end());
+    lo = valid[valid.size() / 100];
+    std::nth_element(valid.begin(), valid.begin() + (99 * valid.size()) / 100, valid.end());
+    hi = std::max(lo + 1.0, static_cast<double>(valid[(99 * valid.size()) / 100]));
+  }
+  cv::Mat grey(depth.height, depth.width, CV_8UC1, cv::Scalar(0));
   for (size_t i = 0; i < depth.mm.size(); ++i)
     if (depth.mm[i] > 0)
-      m.data[i] = static_cast<std::uint8_t>(255.0 - 215.0 * (depth.mm[i] - lo) / span);
-  write(path, m);
+      grey.data[i] = static_cast<std::uint8_t>(std::clamp(255.0 * (depth.mm[i] - lo) / (hi - lo), 0.0, 255.0));
+  cv::Mat colour;
+  cv::applyColorMap(grey, colour, cv::COLORMAP_TURBO);
+  for (size_t i = 0; i < depth.mm.size(); ++i)
+    if (depth.mm[i] == 0)
+      colour.at<cv::Vec3b>(static_cast<int>(i / depth.width), static_cast<int>(i % depth.width)) = cv::Vec3b(0, 0, 0);
+  write(path, colour);
 }
 
 DepthImage readDepthPng(const std::string &path)

@@ -93,9 +93,10 @@ struct OsmesaRenderer::Impl {
     gl.Enable(GL_NORMALIZE); // primitives are scaled unit meshes
     gl.Enable(GL_LIGHTING);
     gl.Enable(GL_LIGHT0);
-    // A light on the camera, and a grey ambient so that grazing surfaces are not black.
-    const GLfloat ambient[4] = {0.3f, 0.3f, 0.3f, 1.0f}, white[4] = {0.75f, 0.75f, 0.75f, 1.0f}, none[4] = {0, 0, 0, 0},
-                  atCamera[4] = {0, 0, 0, 1};
+    // A directional light from behind the camera (a point light, lit per vertex, would shade the large and the small
+    // triangles of one plane differently), and a grey ambient so that grazing surfaces are not black.
+    const GLfloat ambient[4] = {0.4f, 0.4f, 0.4f, 1.0f}, white[4] = {0.65f, 0.65f, 0.65f, 1.0f}, none[4] = {0, 0, 0, 0},
+                  atCamera[4] = {0, 0, -1, 0};
     gl.LightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
     gl.Lightfv(GL_LIGHT0, GL_DIFFUSE, white);
     gl.Lightfv(GL_LIGHT0, GL_AMBIENT, none);

@@ -22,8 +22,8 @@ cv::Mat colourToMat(const IdealFrame &frame);
 void writeDepthPng(const std::string &path, const DepthImage &depth);
 void writeColourPng(const std::string &path, const IdealFrame &frame);
 /*!
-  An 8-bit picture of the depth for people: near is bright, far is dark, linear between the frame's valid
-  extremes, invalid black.
+  A picture of the depth for people: colour-mapped (turbo: near blue, far red) between the 1st and 99th
+  percentiles of the valid depths; invalid pixels black.
 */
 void writeDepthPreviewPng(const std::string &path, const DepthImage &depth);
 //! Reads a 16-bit millimetre PNG back. Throws when the file is not one.
