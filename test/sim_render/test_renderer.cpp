@@ -198,3 +198,21 @@ TEST(OsmesaRenderer, ExtrasMoveWithoutRemeshing)
     EXPECT_NEAR(depthAt(f, 424, 240), 1.0 + z - 0.25, 0.5e-3);
   }
 }
+
+TEST(OsmesaRenderer, FloorIsAPlaneSeenFromAbove)
+{
+  Scene s = wallScene(false);
+  s.floor.enabled = true;
+  // World y is down here: the floor's up axis z_f is -y_w, its plane 0.5 m below the camera.
+  s.floor.wMf = vpHomogeneousMatrix(0, 0.5, -1, 0.5 * M_PI, 0, 0);
+  OsmesaRenderer renderer(s, d435Camera());
+  const vpHomogeneousMatrix wMc = facing(1.0);
+  const IdealFrame f = renderer.render(wMc);
+  for (unsigned int v : {300u, 460u, 479u}) {
+    const double yBar = (v - 240.0) / 424.2;
+    const double expected = std::min(1.0, 0.5 / yBar); // the floor until the wall (1 m ahead) hides it
+    EXPECT_NEAR(depthAt(f, 424, v), expected, 0.5e-3) << "row " << v;
+  }
+  // From below, the floor is the inside of matter.
+  EXPECT_TRUE(insideSolid(s, vpTranslationVector(0, 0.6, -1)));
+}

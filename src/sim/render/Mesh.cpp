@@ -279,9 +279,9 @@ Mesh floorMesh(const Floor &floor)
 {
   Mesh mesh;
   mesh.colour = floor.colour;
-  const double h = 0.5 * floor.size, z = floor.height;
-  FrameWriter out{mesh, vpHomogeneousMatrix()};
-  out.quad(vec3(-h, -h, z), vec3(h, -h, z), vec3(h, h, z), vec3(-h, h, z), vec3(0, 0, 1));
+  const double h = 0.5 * floor.size;
+  FrameWriter out{mesh, floor.wMf};
+  out.quad(vec3(-h, -h, 0), vec3(h, -h, 0), vec3(h, h, 0), vec3(-h, h, 0), vec3(0, 0, 1));
   return mesh;
 }
 

@@ -40,6 +40,8 @@ void validate(const Scene &scene)
   const Wall &w = scene.wall;
   if (!(w.width > 0 && w.height > 0 && w.thickness > 0))
     fail("the wall needs positive width, height and thickness");
+  if (scene.floor.enabled && !(scene.floor.size > 0))
+    fail("the floor needs a positive size");
   std::vector<HoleRims> rims;
   for (size_t i = 0; i < scene.holes.size(); ++i) {
     const Hole &h = scene.holes[i];
@@ -103,7 +105,7 @@ bool insideSolid(const Scene &scene, const vpTranslationVector &wP)
     if (!inBore)
       return true;
   }
-  if (scene.floor.enabled && wP[2] < scene.floor.height)
+  if (scene.floor.enabled && (scene.floor.wMf.inverse() * wP)[2] < 0)
     return true;
   for (const Primitive &p : scene.clutter)
     if (insidePrimitive(p, wP))

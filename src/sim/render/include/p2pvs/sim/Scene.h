@@ -48,10 +48,10 @@ struct Primitive {
   std::string name; //!< for messages only
 };
 
-//! The plane z_w = height, seen from above (world z up), as a square of side `size` centred under the origin.
+//! A horizontal plane seen from above: frame f has z_f up and the plane at z_f = 0; a square of side `size`.
 struct Floor {
   bool enabled = true;
-  double height = 0.0;
+  vpHomogeneousMatrix wMf;
   double size = 20.0;
   Rgb colour{0.45, 0.42, 0.40};
 };
