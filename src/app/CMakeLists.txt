@@ -9,6 +9,8 @@ add_library(p2pvs_app STATIC
   ConvergenceTracker.cpp
   KukaPose.cpp
   Plots.cpp
+  RenderCommand.cpp
+  SceneConfig.cpp
   ServoCommand.cpp
   ServoConfig.cpp
   ServoLog.cpp

@@ -6,6 +6,7 @@
 #include <visp3/core/vpException.h>
 
 #include "ConfigNode.h"
+#include "RenderCommand.h"
 #include "ServoCommand.h"
 
 int main(int argc, char **argv)
@@ -13,6 +14,7 @@ int main(int argc, char **argv)
   CLI::App app{"p2pvs: 3D point-to-plane visual servoing (Rosales, Heikkila, Suomalainen) on ViSP"};
   app.require_subcommand(1);
   p2pvs::addServoCommand(app);
+  p2pvs::addRenderCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError &e) {

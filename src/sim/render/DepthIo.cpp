@@ -7,6 +7,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <pcl/io/pcd_io.h>
 
 namespace p2pvs
 {
@@ -122,6 +123,12 @@ pcl::PointCloud<pcl::PointXYZ> toPointCloud(const DepthImage &depth, const Camer
       p.z = static_cast<float>(z);
     }
   return cloud;
+}
+
+void writeCloudPcd(const std::string &path, const pcl::PointCloud<pcl::PointXYZ> &cloud)
+{
+  if (pcl::io::savePCDFileBinary(path, cloud) != 0)
+    throw std::runtime_error("cannot write " + path);
 }
 
 } // namespace p2pvs

@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// `p2pvs render` as a user runs it.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+
+struct CliRun {
+  int code;
+  std::string output;
+};
+
+CliRun p2pvs(const std::string &args)
+{
+  const std::string cmd = std::string(P2PVS_EXE) + " " + args + " 2>&1";
+  FILE *pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe))
+    out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path tempDir(const std::string &name)
+{
+  const fs::path d = fs::temp_directory_path() / ("p2pvs_test_render_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+} // namespace
+
+TEST(RenderCli, ThePapersInitialViewWritesDepthColourPreviewAndCloud)
+{
+  const fs::path d = tempDir("paper");
+  const CliRun r = p2pvs("render config/scene.yaml --camera-pose 0.11,0.005,0.9,0,8,27 --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char *f : {"depth.png", "colour.png", "depth_preview.png", "cloud.pcd"})
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  const cv::Mat depth = cv::imread((d / "depth.png").string(), cv::IMREAD_ANYDEPTH);
+  EXPECT_EQ(depth.type(), CV_16UC1);
+  EXPECT_EQ(depth.cols, 848);
+  EXPECT_EQ(depth.rows, 480);
+  EXPECT_EQ(cv::imread((d / "colour.png").string()).type(), CV_8UC3);
+  fs::remove_all(d);
+}
+
+TEST(RenderCli, HeadOnTheCentrePixelSeesTheBottomOfTheHole)
+{
+  const fs::path d = tempDir("headon");
+  const CliRun r = p2pvs("render config/scene.yaml --camera-pose 0,0,0.9,0,0,0 --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const cv::Mat depth = cv::imread((d / "depth.png").string(), cv::IMREAD_ANYDEPTH);
+  // Mouth 0.9 m ahead, bottom 0.15 m deeper; noise sigma there is 4.2 mm.
+  EXPECT_NEAR(depth.at<std::uint16_t>(240, 424), 1050, 20);
+  EXPECT_NEAR(depth.at<std::uint16_t>(240, 474), 900, 15);
+  fs::remove_all(d);
+}
+
+TEST(RenderCli, ABadPoseOrConfigExitsWithTwo)
+{
+  const fs::path d = tempDir("bad");
+  EXPECT_EQ(p2pvs("render config/scene.yaml --camera-pose 1,2,3 --out " + d.string()).code, 2);
+  const fs::path cfg = d / "bad.yaml";
+  std::ofstream(cfg) << "scene: {hole: {depth: 0.5}}\n";
+  const CliRun r = p2pvs("render " + cfg.string() + " --camera-pose 0,0,0.9,0,0,0 --out " + d.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("deeper than the wall"), std::string::npos) << r.output;
+  EXPECT_NE(p2pvs("render config/scene.yaml --out " + d.string()).code, 0);
+  fs::remove_all(d);
+}
