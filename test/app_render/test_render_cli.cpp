@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include <opencv2/imgcodecs.hpp>
+#include <pcl/io/pcd_io.h>
 #include <sys/wait.h>
 
 namespace fs = std::filesystem;
@@ -54,6 +56,19 @@ TEST(RenderCli, ThePapersInitialViewWritesDepthColourPreviewAndCloud)
   EXPECT_EQ(depth.cols, 848);
   EXPECT_EQ(depth.rows, 480);
   EXPECT_EQ(cv::imread((d / "colour.png").string()).type(), CV_8UC3);
+  // PCL reads the cloud back, organized, NaN exactly where the depth is 0, z equal to the depth.
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  ASSERT_EQ(pcl::io::loadPCDFile((d / "cloud.pcd").string(), cloud), 0);
+  ASSERT_EQ(cloud.width, 848u);
+  ASSERT_EQ(cloud.height, 480u);
+  size_t mismatches = 0;
+  for (int v = 0; v < 480; ++v)
+    for (int u = 0; u < 848; ++u) {
+      const std::uint16_t mm = depth.at<std::uint16_t>(v, u);
+      const float z = cloud.at(u, v).z;
+      mismatches += mm == 0 ? !std::isnan(z) : std::fabs(z - 0.001f * mm) > 1e-6f;
+    }
+  EXPECT_EQ(mismatches, 0u);
   fs::remove_all(d);
 }
 

@@ -2,12 +2,12 @@
 #include <p2pvs/sim/DepthIo.h>
 
 #include <algorithm>
+#include <fstream>
 #include <limits>
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <pcl/io/pcd_io.h>
 
 namespace p2pvs
 {
@@ -127,7 +127,17 @@ pcl::PointCloud<pcl::PointXYZ> toPointCloud(const DepthImage &depth, const Camer
 
 void writeCloudPcd(const std::string &path, const pcl::PointCloud<pcl::PointXYZ> &cloud)
 {
-  if (pcl::io::savePCDFileBinary(path, cloud) != 0)
+  // PCL's own writer lives in pcl_io, which drags VTK, GDAL and a hundred more libraries into every user of this
+  // room; the binary PCD 0.7 layout is a short header and packed floats.
+  std::ofstream out(path, std::ios::binary);
+  out << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+      << "COUNT 1 1 1\nWIDTH " << cloud.width << "\nHEIGHT " << cloud.height << "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS "
+      << cloud.size() << "\nDATA binary\n";
+  for (const pcl::PointXYZ &p : cloud.points) {
+    const float xyz[3] = {p.x, p.y, p.z};
+    out.write(reinterpret_cast<const char *>(xyz), sizeof xyz);
+  }
+  if (!out)
     throw std::runtime_error("cannot write " + path);
 }
 
