@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include <cmath>
+#include <iostream>
 
 #include <gtest/gtest.h>
 
@@ -60,6 +61,7 @@ TEST(D435, NoiseSigmaMatchesIntelsModel)
       n += 1;
     }
     const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+    std::cout << "  sigma_z at " << z << " m: measured " << 1e3 * sd << " mm, model " << 1e3 * expected << " mm\n";
     EXPECT_NEAR(sd, expected, 0.1 * expected) << "at " << z << " m";
     EXPECT_NEAR(mean, 0.0, 0.05 * expected) << "at " << z << " m";
   }
@@ -158,9 +160,11 @@ TEST(D435, StereoShadowIsWhereTheRightImagerIsBlocked)
         }
         (visible != modelShadow ? agree : disagree) += 1;
       }
+    std::cout << "  shadow at " << D << " m: " << shadowed << " px by the geometry, " << disagree
+              << " px where the model disagrees\n";
     ASSERT_GT(shadowed, 20u) << "the geometry should cast a shadow at " << D;
     // Both masks are sampled at pixel centres; only rim pixels may disagree.
-    EXPECT_LT(disagree, 0.1 * shadowed + 2 * (424.2 * 2 * r / D)) << "at " << D << " m, agree " << agree;
+    EXPECT_LT(disagree, 0.1 * shadowed + 0.5 * (424.2 * 2 * r / D)) << "at " << D << " m, agree " << agree;
     // The strip hugs the mouth's right rim: its pixels sit right of the mouth centre by over a quarter diameter.
     EXPECT_GT(shadowU / shadowed, 424.0 - 424.2 * 0.01 / D + 0.25 * 424.2 * 2 * r / D) << "at " << D;
   }

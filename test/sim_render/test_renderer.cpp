@@ -216,3 +216,13 @@ TEST(OsmesaRenderer, FloorIsAPlaneSeenFromAbove)
   // From below, the floor is the inside of matter.
   EXPECT_TRUE(insideSolid(s, vpTranslationVector(0, 0.6, -1)));
 }
+
+TEST(OsmesaRenderer, TwoRenderersInterleaveInOneThread)
+{
+  OsmesaRenderer nearWall(wallScene(false), d435Camera());
+  OsmesaRenderer farWall(wallScene(false), d435Camera(D435Mode::Depth640x480));
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(depthAt(nearWall.render(facing(0.5)), 424, 240), 0.5, 0.5e-3);
+    EXPECT_NEAR(depthAt(farWall.render(facing(2.0)), 320, 240), 2.0, 0.5e-3);
+  }
+}
