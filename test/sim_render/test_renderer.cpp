@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include <cmath>
+#include <iostream>
 
 #include <gtest/gtest.h>
 
@@ -36,6 +37,8 @@ void expectPlane(const CameraModel &cam, const vpHomogeneousMatrix &wMc)
       ++hits;
     }
   EXPECT_EQ(hits, static_cast<size_t>(cam.width) * cam.height);
+  std::cout << "  plane at " << wMc.getTranslationVector().t() << ": worst depth error " << 1e3 * worst << " mm over "
+            << hits << " px\n";
   EXPECT_LT(worst, 0.5e-3) << "worst depth error (m)";
 }
 
