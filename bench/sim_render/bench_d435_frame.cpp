@@ -134,12 +134,14 @@ BENCHMARK(BM_D435Frame)->Unit(benchmark::kMillisecond);
 class RatioReporter : public benchmark::ConsoleReporter
 {
 public:
-  std::map<std::string, double> ms;
+  std::map<std::string, double> ms, cpuMs;
   void ReportRuns(const std::vector<Run> &runs) override
   {
     for (const Run &r : runs)
-      if (r.run_type == Run::RT_Iteration)
+      if (r.run_type == Run::RT_Iteration) {
         ms[r.benchmark_name()] = r.GetAdjustedRealTime(); // in the benchmark's unit, ms here
+        cpuMs[r.benchmark_name()] = r.GetAdjustedCPUTime();
+      }
     ConsoleReporter::ReportRuns(runs);
   }
 };
@@ -156,14 +158,19 @@ int main(int argc, char **argv)
     OsmesaRenderer probe(view().scene, d435Camera());
     std::printf("\nrenderer: %s, LP_NUM_THREADS=%s\n", probe.glRenderer().c_str(), std::getenv("LP_NUM_THREADS"));
   }
-  auto &ms = reporter.ms;
-  if (ms.count("BM_D435Frame") && ms.count("BM_IdealDepth") && ms.count("BM_SensorModelOnly")) {
-    std::printf("D435 frame %.2f ms (target <= 10 ms): %.2fx the ideal depth (%.2f ms), sensor model alone %.2f ms\n",
-                ms["BM_D435Frame"], ms["BM_D435Frame"] / ms["BM_IdealDepth"], ms["BM_IdealDepth"],
-                ms["BM_SensorModelOnly"]);
+  // CPU time is the per-core cost even when other processes share the core; wall time is what a caller waits.
+  for (auto *times : {&reporter.cpuMs, &reporter.ms}) {
+    auto &t = *times;
+    const char *kind = times == &reporter.cpuMs ? "CPU" : "wall";
+    if (t.count("BM_D435Frame") && t.count("BM_IdealDepth") && t.count("BM_SensorModelOnly"))
+      std::printf("%s: D435 frame %.2f ms (target <= 10 ms) = %.2fx the ideal depth (%.2f ms); sensor model alone "
+                  "%.2f ms\n",
+                  kind, t["BM_D435Frame"], t["BM_D435Frame"] / t["BM_IdealDepth"], t["BM_IdealDepth"],
+                  t["BM_SensorModelOnly"]);
+    if (t.count("BM_IdealDepthAndColour") && t.count("BM_IdealDepth"))
+      std::printf("%s: colour costs %.2fx the depth-only render\n", kind,
+                  t["BM_IdealDepthAndColour"] / t["BM_IdealDepth"]);
   }
-  if (ms.count("BM_IdealDepthAndColour") && ms.count("BM_IdealDepth"))
-    std::printf("colour costs %.2fx the depth-only render\n", ms["BM_IdealDepthAndColour"] / ms["BM_IdealDepth"]);
   benchmark::Shutdown();
   return 0;
 }
