@@ -202,7 +202,7 @@ void D435Model::apply(const IdealFrame &ideal, DepthImage &out)
       }
       if (measured < s.minRange || measured > s.maxRange)
         continue;
-      outRow[u] = static_cast<std::uint16_t>(std::lround(measured * 1000.0));
+      outRow[u] = static_cast<std::uint16_t>(measured * 1000.0 + 0.5); // measured > 0: rounds to nearest
     }
   }
 }
