@@ -21,14 +21,15 @@ namespace p2pvs
 
 //! What happened in one control cycle: the row of log.csv.
 struct CycleRecord {
-  double t = 0;              //!< s from the start of the run
-  bool servoActive = false;  //!< after start_delay
-  bool detected = false;     //!< the cycle had a measurement
-  vpColVector e;             //!< the servo's error (from the measurement), m; zeros without one
-  vpColVector eTrue;         //!< the same distances from the true pose, m
+  double t = 0;             //!< s from the start of the run
+  bool servoActive = false; //!< after start_delay
+  bool detected = false;    //!< the cycle had a measurement
+  vpColVector e;            //!< the servo's error (from the measurement), m; zeros without one
+  vpColVector eTrue;        //!< the same distances from the true pose, m
   vpHomogeneousMatrix cMhTrue;
   vpHomogeneousMatrix cMhMeasured;
   vpColVector toolTwist;     //!< commanded tool twist (m/s, rad/s), tool frame
+  vpColVector toolAcc;       //!< its change since the previous cycle over tau (m/s^2, rad/s^2)
   vpColVector measuredTwist; //!< tool twist the robot actually made over the previous cycle
   bool rejected = false;     //!< the raw correction was not finite and was replaced by zero
   std::string robotMessage;  //!< the robot's reason when it did not execute as asked
@@ -37,12 +38,14 @@ struct CycleRecord {
 //! summary.json's content.
 struct ServoSummary {
   bool converged = false;
-  std::optional<double> tConverged;               //!< s after the servo starts, for the config's tolerance
-  std::vector<std::pair<double, std::optional<double> > > tConvergedAt; //!< (tolerance, time) for 1 cm, 1 mm, 0.1 mm
+  std::optional<double> tConverged; //!< s after the servo starts, for the config's tolerance
+  std::vector<std::pair<double, std::optional<double>>> tConvergedAt; //!< (tolerance, time) for 1 cm, 1 mm, 0.1 mm
   double tolerance = 0;
-  double finalErrorMax = 0;   //!< m, true error at the end
-  double maxVNorm = 0;        //!< m/s, commanded
-  double maxWNorm = 0;        //!< rad/s, commanded
+  double finalErrorMax = 0; //!< m, true error at the end
+  double maxVNorm = 0;      //!< m/s, commanded
+  double maxWNorm = 0;      //!< rad/s, commanded
+  double maxAccNorm = 0;    //!< m/s^2, commanded translational acceleration
+  double maxAngAccNorm = 0; //!< rad/s^2, commanded rotational acceleration
   double maxMeasuredVNorm = 0;
   double maxMeasuredWNorm = 0;
   unsigned int cycles = 0;
@@ -65,6 +68,9 @@ public:
   ServoLoop(const ServoConfig &config, Robot &robot, HoleSensor &sensor);
   ServoSummary run(const std::function<void(const CycleRecord &)> &onCycle = {});
 
+  //! The true hole pose over time, for the ground truth (default: the config's static wMh).
+  void setHoleTrajectory(HoleTrajectory wMh) { m_wMhAt = std::move(wMh); }
+
   //! The tool pose that puts the camera at the config's initial_cMh (for building a robot at the start).
   static vpHomogeneousMatrix initialWMt(const ServoConfig &config);
 
@@ -72,6 +78,7 @@ private:
   const ServoConfig &m_config;
   Robot &m_robot;
   HoleSensor &m_sensor;
+  HoleTrajectory m_wMhAt;
 };
 
 } // namespace p2pvs

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <visp3/core/vpException.h>
 
+#include "CampaignCommand.h"
 #include "ConfigNode.h"
 #include "RenderCommand.h"
 #include "ServoCommand.h"
@@ -14,6 +15,7 @@ int main(int argc, char **argv)
   CLI::App app{"p2pvs: 3D point-to-plane visual servoing (Rosales, Heikkila, Suomalainen) on ViSP"};
   app.require_subcommand(1);
   p2pvs::addServoCommand(app);
+  p2pvs::addCampaignCommands(app);
   p2pvs::addRenderCommand(app);
   try {
     app.parse(argc, argv);
