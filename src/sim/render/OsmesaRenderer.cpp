@@ -172,9 +172,11 @@ OsmesaRenderer::~OsmesaRenderer()
 
 void OsmesaRenderer::setExtras(const std::vector<Primitive> &extras)
 {
-  Scene next = m->scene;
-  next.extras = extras;
-  validate(next);
+  // Checks the extras alone: the static part was checked once, and this runs every frame.
+  Scene check;
+  check.floor.enabled = false;
+  check.extras = extras;
+  validate(check);
   m->scene.extras = extras;
 }
 
