@@ -6,7 +6,9 @@
 seed: 1                       # seeds the depth noise
 
 poses:
-  wMh: [0, 0, 0, 0, 0, 0]     # the hole in the world frame (REFERENCE.md section 1: z_h into the wall)
+  wMh: [0, 0, 0, 0, 0, 0]     # the hole in the world frame (REFERENCE.md section 1: z_h into the wall). The wall is
+                              # built around it: its axes are the hole's (before the tilt), so y_h is the wall's
+                              # "down" and the floor's normal is -y_h.
 
 scene:
   wall:                       # frame s: face centre, z_s into the wall, y_s down (so an upright camera sees it upright)
