@@ -31,7 +31,8 @@ DepthImage readDepthPng(const std::string &path);
 
 //! Organized cloud (width x height) in the camera frame, metres; NaN where the depth is 0.
 pcl::PointCloud<pcl::PointXYZ> toPointCloud(const DepthImage &depth, const CameraModel &camera);
-//! Binary PCD 0.7 (x y z floats), organized, readable by pcl::io::loadPCDFile. Throws std::runtime_error when it cannot write.
+//! Binary PCD 0.7 (x y z floats), organized, readable by pcl::io::loadPCDFile. Throws std::runtime_error when it cannot
+//! write.
 void writeCloudPcd(const std::string &path, const pcl::PointCloud<pcl::PointXYZ> &cloud);
 
 } // namespace p2pvs
