@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include <cmath>
 #include <iostream>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -228,4 +230,21 @@ TEST(OsmesaRenderer, TwoRenderersInterleaveInOneThread)
     EXPECT_NEAR(depthAt(nearWall.render(facing(0.5)), 424, 240), 0.5, 0.5e-3);
     EXPECT_NEAR(depthAt(farWall.render(facing(2.0)), 320, 240), 2.0, 0.5e-3);
   }
+}
+
+TEST(OsmesaRenderer, OneRendererPerThreadRunsInParallel)
+{
+  // A campaign on a thread pool gives each worker its own renderer (an OSMesa context is current per thread).
+  std::vector<double> seen(4, 0.0);
+  std::vector<std::thread> workers;
+  for (int k = 0; k < 4; ++k)
+    workers.emplace_back([k, &seen] {
+      OsmesaRenderer renderer(wallScene(false), d435Camera(D435Mode::Depth640x480));
+      for (int i = 0; i < 5; ++i)
+        seen[k] = depthAt(renderer.render(facing(0.5 + 0.25 * k)), 320, 240);
+    });
+  for (std::thread &w : workers)
+    w.join();
+  for (int k = 0; k < 4; ++k)
+    EXPECT_NEAR(seen[k], 0.5 + 0.25 * k, 0.5e-3) << "worker " << k;
 }

@@ -15,7 +15,8 @@ namespace p2pvs
 /*!
   Renders a Scene offscreen on the CPU (OSMesa, llvmpipe): colour and exact metric depth from any camera pose.
   The static part of the scene is meshed once, at construction; extras (a robot's links) are unit meshes drawn
-  with their current poses. Not thread-safe; several renderers may coexist in one thread.
+  with their current poses. One renderer is used by one thread at a time; several may coexist, in one thread or
+  one per thread.
 */
 class OsmesaRenderer
 {
