@@ -15,7 +15,9 @@ add_library(p2pvs_app STATIC
   MeasurementTracker.cpp
   Plots.cpp
   Progress.cpp
+  RenderCommand.cpp
   RunSetup.cpp
+  SceneConfig.cpp
   ServoCommand.cpp
   ServoConfig.cpp
   ServoLog.cpp

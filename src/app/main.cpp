@@ -7,6 +7,7 @@
 
 #include "CampaignCommand.h"
 #include "ConfigNode.h"
+#include "RenderCommand.h"
 #include "ServoCommand.h"
 
 int main(int argc, char **argv)
@@ -15,6 +16,7 @@ int main(int argc, char **argv)
   app.require_subcommand(1);
   p2pvs::addServoCommand(app);
   p2pvs::addCampaignCommands(app);
+  p2pvs::addRenderCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError &e) {
