@@ -9,7 +9,7 @@ namespace p2pvs
 {
 
 const std::vector<std::string> kRobotModes = {"kinematic", "kr120"};
-const std::vector<std::string> kCameraModes = {"ideal"};
+const std::vector<std::string> kCameraModes = {"ideal", "d435"};
 
 namespace
 {
@@ -98,6 +98,14 @@ ServoConfig loadServoConfig(const ConfigNode &root)
     c.robotOptions->finish();
   if (c.camera == "ideal")
     c.cameraOptions->finish();
+  c.scene = loadScene(root.childOrEmpty("scene"), c.wMh);
+  if (c.camera == "d435") {
+    const int fps = c.cameraOptions->getInt("fps", 30, Bounds::positive());
+    if (fps != 30 && fps != 60 && fps != 90)
+      c.cameraOptions->fail("fps", "30, 60 or 90 (the D435's depth rates)");
+    c.cameraFps = fps;
+    c.d435 = loadD435(*c.cameraOptions, c.seed);
+  }
   root.finish();
   return c;
 }

@@ -10,6 +10,7 @@
 
 #include "ConfigNode.h"
 #include "MeasurementTracker.h"
+#include "SceneConfig.h"
 
 namespace p2pvs
 {
@@ -51,6 +52,10 @@ struct ServoConfig {
   std::shared_ptr<ConfigNode> robotOptions;
   std::string camera = "ideal";
   std::shared_ptr<ConfigNode> cameraOptions;
+
+  Scene scene;           //!< the wall, its hole(s) and clutter around wMh (the `scene` mapping; for d435 and video)
+  D435Config d435;       //!< camera: {type: d435, ...} options
+  double cameraFps = 30; //!< frames per second of the d435 camera (30, 60 or 90)
 };
 
 //! Robot and camera modes this build can run.

@@ -105,6 +105,8 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenCase{"list instead of a number", "tolerance: 0.0001", "tolerance: [0.0001]", "'tolerance'"},
         BrokenCase{"timeout shorter than the stop", "timeout: 5.0", "timeout: 0.1", "'measurement.timeout'"},
         BrokenCase{"negative max age", "max_age: 0.1", "max_age: -1", "'measurement.max_age'"},
+        BrokenCase{"a frame rate the D435 has not", "camera: ideal", "camera: {type: d435, fps: 45}", "'camera.fps'"},
+        BrokenCase{"a D435 option misspelt", "camera: ideal", "camera: {type: d435, nosie: false}", "'camera.nosie'"},
         BrokenCase{"not YAML", "servo:", "servo: [unclosed", "not valid YAML"}));
 
 TEST(ServoConfig, ATopLevelThatIsNotAMappingOrAMissingFileIsAClearError)
