@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "RimCircle.h"
+#include "VisionTypes.h"
+
+namespace p2pvs
+{
+
+struct BoreAxis {
+  Eigen::Vector3d axis; //!< unit, into the wall
+  double radius = 0;
+  int points = 0;
+  int inliers = 0;
+};
+
+/*!
+  Cylinder (SACMODEL_CYLINDER with normals) through the bore points seen through the mouth: the axis of a hole
+  not drilled along the wall normal. Searched within 30 degrees of the wall normal. Empty, with why, when too
+  little of the bore is seen or no cylinder of the mouth's radius fits.
+*/
+std::optional<BoreAxis> fitBoreAxis(const Cloud &cloud, const std::vector<std::uint8_t> &labels,
+                                    const CameraIntrinsics &K, const WallPlane &plane, const RimCircle &mouth,
+                                    const HoleDetectorParams &params, std::string &why);
+
+} // namespace p2pvs

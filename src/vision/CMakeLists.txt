@@ -1,0 +1,20 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+# Hole localisation from a depth image or an organized point cloud. Knows nothing of the simulator.
+# PCL is a private dependency: the public headers only forward-declare pcl::PointCloud.
+find_package(PCL REQUIRED COMPONENTS common sample_consensus segmentation features search kdtree)
+
+add_library(p2pvs_vision
+  DepthCloud.cpp
+  WallPlane.cpp
+  RimExtraction.cpp
+  RimCircle.cpp
+  BoreAxis.cpp
+  HolePose.cpp
+  HoleDetection.cpp
+  HoleDetector.cpp
+)
+target_include_directories(p2pvs_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(p2pvs_vision SYSTEM PUBLIC ${VISP_INCLUDE_DIRS})
+target_include_directories(p2pvs_vision SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(p2pvs_vision PUBLIC ${VISP_LIBRARIES} PRIVATE ${PCL_LIBRARIES})
+target_compile_options(p2pvs_vision PRIVATE -Wall -Wextra)

@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include <p2pvs/vision/HoleDetector.h>
+
+#include <chrono>
+#include <cmath>
+
+#include <pcl/console/print.h>
+
+#include "BoreAxis.h"
+#include "DepthCloud.h"
+#include "HolePose.h"
+#include "RimCircle.h"
+#include "RimExtraction.h"
+#include "WallPlane.h"
+
+namespace p2pvs
+{
+
+struct HoleDetector::Impl {
+  HoleDetectorParams params;
+  Cloud cloud; // kept between frames: the depth path reuses its storage
+  std::vector<std::uint8_t> labels;
+  std::vector<RimPoint> rim;
+
+  HoleDetection run(const Cloud &cloud, const CameraIntrinsics &K);
+};
+
+namespace
+{
+
+HoleDetection failed(HoleDetectionFailure failure, const std::string &why)
+{
+  HoleDetection d;
+  d.found = false;
+  d.failure = failure;
+  d.reason = std::string(toString(failure)) + (why.empty() ? "" : ": " + why);
+  return d;
+}
+
+bool usable(const CameraIntrinsics &K)
+{
+  return K.width > 0 && K.height > 0 && std::isfinite(K.fx) && std::isfinite(K.fy) && K.fx > 0 && K.fy > 0 &&
+         std::isfinite(K.cx) && std::isfinite(K.cy);
+}
+
+//! PCL prints an error for every rejected sample (collinear points, models outside the limits); here those are
+//! expected, and the detection carries its own reason. PCL's verbosity is global: it is restored afterwards.
+class QuietPcl
+{
+public:
+  QuietPcl() : m_level(pcl::console::getVerbosityLevel()) { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); }
+  ~QuietPcl() { pcl::console::setVerbosityLevel(m_level); }
+
+private:
+  pcl::console::VERBOSITY_LEVEL m_level;
+};
+
+template <typename F> HoleDetection timed(F &&f)
+{
+  const QuietPcl quiet;
+  const auto t0 = std::chrono::steady_clock::now();
+  HoleDetection d = f();
+  d.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return d;
+}
+
+} // namespace
+
+HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K)
+{
+  std::size_t valid = 0;
+  for (const pcl::PointXYZ &p : in)
+    valid += std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && p.z > 0;
+  if (static_cast<int>(valid) < params.minValidPoints)
+    return failed(HoleDetectionFailure::TooFewPoints, std::to_string(valid) + " valid points");
+
+  std::string why;
+  const std::optional<WallPlane> plane = fitWallPlane(in, params, why);
+  if (!plane)
+    return failed(HoleDetectionFailure::NoPlane, why);
+
+  classifyPixels(in, *plane, params, labels);
+  extractRimPoints(in, labels, K, *plane, params, rim);
+  const double footprint = plane->zFar / (0.5 * (K.fx + K.fy)) / std::sqrt(std::max(0.2, std::abs(plane->n.z())));
+  const double rExpected = 0.5 * params.expectedDiameter;
+  // A hole's rim has about 8 R edge points for a radius of R pixels; far fewer is a speck of noise.
+  const int minRim = static_cast<int>(params.minRimFraction * 2 * M_PI * rExpected * (1 - params.diameterTolerance) /
+                                      (footprint * 1.5));
+  const auto clusters = clusterRim(rim, params.rimClusterPixels * footprint, std::max(8, minRim));
+
+  std::vector<RimCircle> holes;
+  std::string lastWhy = "no rim of a hole's size";
+  for (const auto &cluster : clusters) {
+    std::optional<RimCircle> c = fitRimCircle(rim, cluster, *plane, K, params, why);
+    if (!c) {
+      lastWhy = why;
+      continue;
+    }
+    // One hole's rim split in two clusters must not count twice.
+    bool merged = false;
+    for (RimCircle &h : holes)
+      if ((h.centre - c->centre).norm() < h.radius) {
+        if (c->inliers > h.inliers)
+          h = *c;
+        merged = true;
+      }
+    if (!merged)
+      holes.push_back(*c);
+  }
+  if (holes.empty())
+    return failed(HoleDetectionFailure::NoHoleSizedOpening,
+                  std::to_string(clusters.size()) + " rim clusters, last: " + lastWhy);
+
+  std::size_t best = 0;
+  if (params.expectedPosition) {
+    const vpColVector &e = *params.expectedPosition;
+    if (e.size() != 3)
+      return failed(HoleDetectionFailure::BadInput, "the expected position needs 3 coordinates");
+    const Eigen::Vector3d expected(e[0], e[1], e[2]);
+    for (std::size_t i = 1; i < holes.size(); ++i)
+      if ((holes[i].centre - expected).norm() < (holes[best].centre - expected).norm())
+        best = i;
+  } else if (holes.size() > 1) {
+    return failed(HoleDetectionFailure::Ambiguous,
+                  std::to_string(holes.size()) + " openings fit and no expected position is set");
+  }
+  const RimCircle &mouth = holes[best];
+
+  HoleDetection d;
+  Eigen::Vector3d axis = plane->n;
+  if (params.fitBoreAxis) {
+    std::string boreWhy;
+    if (const std::optional<BoreAxis> b = fitBoreAxis(in, labels, K, *plane, mouth, params, boreWhy)) {
+      if (std::acos(std::clamp(b->axis.dot(plane->n), -1.0, 1.0)) > params.boreMinTiltDeg * M_PI / 180.0) {
+        axis = b->axis;
+        d.axisFromBore = true;
+      }
+    }
+  }
+  d.cMh = holeFrame(mouth.centre, axis);
+  for (unsigned r = 0; r < 3; ++r)
+    for (unsigned c = 0; c < 4; ++c)
+      if (!std::isfinite(d.cMh[r][c]))
+        return failed(HoleDetectionFailure::BadInput, "non-finite pose");
+  d.found = true;
+  d.radius = mouth.radius;
+  d.planeInliers = plane->inliers;
+  d.planeRms = plane->rms;
+  d.rimPoints = mouth.points;
+  d.circleInliers = mouth.inliers;
+  d.circleRms = mouth.rms;
+  d.candidates = static_cast<int>(holes.size());
+  return d;
+}
+
+HoleDetector::HoleDetector(const HoleDetectorParams &params) : m_impl(std::make_unique<Impl>())
+{
+  m_impl->params = params;
+}
+HoleDetector::~HoleDetector() = default;
+HoleDetector::HoleDetector(HoleDetector &&) noexcept = default;
+HoleDetector &HoleDetector::operator=(HoleDetector &&) noexcept = default;
+
+const HoleDetectorParams &HoleDetector::params() const
+{
+  return m_impl->params;
+}
+void HoleDetector::setParams(const HoleDetectorParams &params)
+{
+  m_impl->params = params;
+}
+
+HoleDetection HoleDetector::detect(const std::vector<std::uint16_t> &depth, const CameraIntrinsics &K,
+                                   double depthScale)
+{
+  return timed([&] {
+    if (!usable(K) || !(depthScale > 0))
+      return failed(HoleDetectionFailure::BadInput, "unusable intrinsics or depth scale");
+    if (depth.size() != static_cast<std::size_t>(K.width) * K.height)
+      return failed(HoleDetectionFailure::BadInput, "depth image has " + std::to_string(depth.size()) +
+                                                        " pixels, intrinsics say " + std::to_string(K.width) + "x" +
+                                                        std::to_string(K.height));
+    depthToCloud(depth, K, depthScale, m_impl->cloud);
+    return m_impl->run(m_impl->cloud, K);
+  });
+}
+
+HoleDetection HoleDetector::detect(const Cloud &cloud, const CameraIntrinsics &K)
+{
+  return timed([&] {
+    if (cloud.empty())
+      return failed(HoleDetectionFailure::BadInput, "empty cloud");
+    if (!usable(K) || cloud.height < 2 || static_cast<int>(cloud.width) != K.width ||
+        static_cast<int>(cloud.height) != K.height || cloud.size() != static_cast<std::size_t>(K.width) * K.height)
+      return failed(HoleDetectionFailure::BadInput, "the cloud is not organized as the intrinsics' image");
+    return m_impl->run(cloud, K);
+  });
+}
+
+HoleDetection HoleDetector::detect(const Cloud &cloud)
+{
+  return timed([&] {
+    if (cloud.empty())
+      return failed(HoleDetectionFailure::BadInput, "empty cloud");
+    if (cloud.height < 2 || cloud.size() != static_cast<std::size_t>(cloud.width) * cloud.height)
+      return failed(HoleDetectionFailure::BadInput, "the cloud is not organized");
+    const std::optional<CameraIntrinsics> K = estimateIntrinsics(cloud);
+    if (!K)
+      return failed(HoleDetectionFailure::TooFewPoints, "cannot recover the intrinsics from the cloud");
+    return m_impl->run(cloud, *K);
+  });
+}
+
+} // namespace p2pvs

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "VisionTypes.h"
+#include <p2pvs/vision/CameraIntrinsics.h>
+#include <p2pvs/vision/HoleDetectorParams.h>
+
+namespace p2pvs
+{
+
+enum PixelClass : std::uint8_t { Wall = 0, Opening = 1, Front = 2 };
+
+//! Per pixel: on the wall (within openingSigmas sigma_z), an opening (no depth, or deeper than that), or in front.
+void classifyPixels(const Cloud &cloud, const WallPlane &plane, const HoleDetectorParams &params,
+                    std::vector<std::uint8_t> &labels);
+
+/*!
+  A rim point sits on the edge between a wall pixel and a 4-neighbour opening pixel. Where the opening pixel has
+  no depth or lies far behind the wall (the wall occludes the bore), the point is placed where the ray through the
+  middle of that pixel edge meets the wall plane, not at the measured depth: the plane is known from thousands of
+  points, so this removes the depth noise and the half-pixel bias. Where the opening pixel is bore wall just
+  behind the surface (the far side of an obliquely seen hole, a crease, not a jump), the first few millimetres of
+  bore pass for wall within the noise threshold and the edge sits too far in; there the measured bore point,
+  projected along the wall normal, lies on the mouth's circle and is used instead.
+*/
+struct RimPoint {
+  Eigen::Vector3d p;         //!< on the wall plane, camera frame (m): where the circle is fitted
+  Eigen::Vector3d onEdge;    //!< the pixel edge's ray on the wall: where rims are clustered, gap-free
+  Eigen::Vector3d toOpening; //!< on the plane, from the wall pixel towards the opening pixel
+  float u, v;                //!< image position of the edge
+};
+
+void extractRimPoints(const Cloud &cloud, const std::vector<std::uint8_t> &labels, const CameraIntrinsics &K,
+                      const WallPlane &plane, const HoleDetectorParams &params, std::vector<RimPoint> &rim);
+
+//! Connected rims: Euclidean clusters of rim points closer than tolerance (m), at least minSize points each.
+std::vector<std::vector<int>> clusterRim(const std::vector<RimPoint> &rim, double tolerance, int minSize);
+
+} // namespace p2pvs

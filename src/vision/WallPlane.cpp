@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "WallPlane.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <pcl/ModelCoefficients.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+namespace p2pvs
+{
+
+std::optional<WallPlane> fitWallPlane(const Cloud &cloud, const HoleDetectorParams &params, std::string &why)
+{
+  const int stride = std::max(1, params.planeStride);
+  Cloud::Ptr sample(new Cloud);
+  sample->reserve(cloud.size() / (stride * stride) + 1);
+  for (unsigned v = stride / 2; v < cloud.height; v += stride)
+    for (unsigned u = stride / 2; u < cloud.width; u += stride) {
+      const pcl::PointXYZ &p = cloud.at(u, v);
+      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
+        sample->push_back(p);
+    }
+  if (sample->size() < 50) {
+    why = "only " + std::to_string(sample->size()) + " valid points in the plane sample";
+    return std::nullopt;
+  }
+
+  std::vector<float> z(sample->size());
+  std::transform(sample->begin(), sample->end(), z.begin(), [](const pcl::PointXYZ &p) { return p.z; });
+  const auto far = z.begin() + static_cast<long>(0.9 * (z.size() - 1));
+  std::nth_element(z.begin(), far, z.end());
+  const double zFar = *far;
+  const double threshold = params.planeSigmas * params.noise.sigma(zFar) + params.noise.quantisation;
+
+  pcl::SACSegmentation<pcl::PointXYZ> seg;
+  seg.setOptimizeCoefficients(true);
+  seg.setModelType(pcl::SACMODEL_PLANE);
+  seg.setMethodType(pcl::SAC_MSAC);
+  seg.setDistanceThreshold(threshold);
+  seg.setMaxIterations(params.planeMaxIterations);
+  seg.setProbability(0.999);
+  seg.setInputCloud(sample);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients coefficients;
+  seg.segment(inliers, coefficients);
+  const double fraction = static_cast<double>(inliers.indices.size()) / sample->size();
+  if (coefficients.values.size() != 4 || fraction < params.planeMinInlierFraction) {
+    why = "the best plane holds " + std::to_string(static_cast<int>(100 * fraction)) + "% of the points";
+    return std::nullopt;
+  }
+
+  WallPlane plane;
+  plane.n = Eigen::Vector3d(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
+  plane.offset = coefficients.values[3];
+  const double norm = plane.n.norm();
+  if (!(norm > 0) || !std::isfinite(plane.offset)) {
+    why = "degenerate plane coefficients";
+    return std::nullopt;
+  }
+  plane.n /= norm;
+  plane.offset /= norm;
+  if (plane.offset > 0) { // the camera (origin) must be on the negative side: n points into the wall
+    plane.n = -plane.n;
+    plane.offset = -plane.offset;
+  }
+  plane.zFar = zFar;
+  plane.inliers = static_cast<int>(inliers.indices.size());
+  double sum = 0;
+  for (int i : inliers.indices) {
+    const double d = plane.signedDistance((*sample)[i].getVector3fMap().cast<double>());
+    sum += d * d;
+  }
+  plane.rms = std::sqrt(sum / std::max<std::size_t>(1, inliers.indices.size()));
+  return plane;
+}
+
+} // namespace p2pvs

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <string>
+
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+namespace p2pvs
+{
+
+//! Why a detection has no hole; None when it has one.
+enum class HoleDetectionFailure {
+  None,               //!< found
+  BadInput,           //!< empty, wrong size, not organized, unusable intrinsics
+  TooFewPoints,       //!< too few valid depth points to look for a wall
+  NoPlane,            //!< no wall plane among the valid points
+  NoHoleSizedOpening, //!< a wall, but no opening in it of the expected diameter
+  Ambiguous,          //!< several openings fit and nothing says which one is meant
+};
+
+//! A short lower-case name for logs and JSON ("no plane", ...).
+const char *toString(HoleDetectionFailure failure);
+
+//! The hole pose in the camera frame (REFERENCE.md section 1), or why there is none. Never holds a NaN pose.
+struct HoleDetection {
+  bool found = false;
+  HoleDetectionFailure failure = HoleDetectionFailure::None;
+  std::string reason; //!< human-readable detail; empty when found
+
+  vpHomogeneousMatrix cMh;   //!< origin at the centre of the mouth, z_h into the wall; identity when not found
+  double radius = 0;         //!< fitted mouth radius (m)
+  bool axisFromBore = false; //!< z_h from a cylinder fit on the bore rather than the wall normal
+
+  // Quality figures.
+  int planeInliers = 0;  //!< wall inliers among the points the plane was fitted on
+  double planeRms = 0;   //!< RMS distance of those inliers to the plane (m)
+  int rimPoints = 0;     //!< rim points of the chosen opening
+  int circleInliers = 0; //!< rim points within tolerance of the fitted circle
+  double circleRms = 0;  //!< RMS radial residual of the circle inliers (m)
+  int candidates = 0;    //!< openings that passed every check
+  double ms = 0;         //!< wall-clock time of the detection
+};
+
+} // namespace p2pvs

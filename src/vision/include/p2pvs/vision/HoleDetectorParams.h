@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <optional>
+
+#include <visp3/core/vpColVector.h>
+
+namespace p2pvs
+{
+
+/*!
+  The depth sensor's axial noise model sigma_z = z^2 s / (fx B) (REFERENCE.md section 6, Intel's formula).
+  Every distance threshold of the detector is a multiple of it at the depth concerned, so the same settings
+  hold from 0.3 m to 1.2 m.
+*/
+struct DepthNoiseModel {
+  double subpixel = 0.08;      //!< s, Intel's subpixel RMS
+  double baseline = 0.05;      //!< B (m)
+  double fx = 424.2;           //!< focal length of the depth stream (px)
+  double quantisation = 0.001; //!< depth unit (m); added to thresholds so they never drop below one step
+
+  double sigma(double z) const { return z * z * subpixel / (fx * baseline); }
+};
+
+struct HoleDetectorParams {
+  double expectedDiameter = 0.05; //!< m (the project's default hole, REFERENCE.md section 4)
+  double diameterTolerance = 0.2; //!< accepted |d - expected| / expected
+  DepthNoiseModel noise;
+
+  double planeSigmas = 3; //!< wall inlier threshold, in sigma_z at the wall's far depth
+  int planeStride = 6;    //!< the plane is fitted on every n-th pixel of every n-th row
+  int planeMaxIterations = 200;
+  double planeMinInlierFraction = 0.3; //!< of the sampled valid points
+
+  double openingSigmas = 3;           //!< a pixel deeper than the wall by this many sigma_z belongs to an opening
+  double rimClusterPixels = 2.5;      //!< rim points closer than this many pixel footprints are one rim
+  double circleThresholdPixels = 1.5; //!< circle inlier distance, in pixel footprints at the hole
+  double minRimFraction = 0.5;        //!< circle inliers needed, as a fraction of the circumference in pixels
+  int minCoverageSectors = 14;        //!< of 16 angular sectors around the centre that must hold circle inliers
+
+  bool fitBoreAxis = true;   //!< try a cylinder on the bore's points to catch holes not normal to the wall
+  double boreMinTiltDeg = 4; //!< below this the wall normal is the better axis estimate
+  int boreMinPoints = 150;
+  int boreMaxPoints = 400; //!< the bore is subsampled to this many points
+  double boreSigmas = 2;   //!< cylinder inlier distance, in sigma_z at the hole
+
+  int minValidPoints = 2000; //!< fewer valid depth points than this: too few to work on
+
+  //! When set, the opening whose centre is nearest to this point (camera frame, m) is chosen; when unset,
+  //! several fitting openings are "ambiguous".
+  std::optional<vpColVector> expectedPosition;
+};
+
+} // namespace p2pvs

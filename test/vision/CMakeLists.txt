@@ -1,0 +1,19 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+# The vision room is built with the app (top-level P2PVS_BUILD_APP); without it there is nothing to test.
+if(NOT TARGET p2pvs_vision)
+  return()
+endif()
+find_package(PCL REQUIRED COMPONENTS common)
+
+add_library(p2pvs_vision_test_support STATIC support/SyntheticDepth.cpp)
+target_include_directories(p2pvs_vision_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(p2pvs_vision_test_support PUBLIC p2pvs_vision)
+
+p2pvs_add_test(test_vision
+  SOURCES test_synthetic_depth.cpp test_frontal.cpp test_scan.cpp test_tilted.cpp test_negatives.cpp
+          test_bad_input.cpp
+  LIBS p2pvs_vision_test_support
+  TIMEOUT 300)
+# Only the tests that hand the detector a pcl::PointCloud need PCL's headers.
+target_include_directories(test_vision SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(test_vision PRIVATE ${PCL_COMMON_LIBRARIES})
