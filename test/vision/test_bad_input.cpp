@@ -42,8 +42,8 @@ pcl::PointCloud<pcl::PointXYZ> toCloud(const std::vector<std::uint16_t> &depth, 
   for (int v = 0; v < K.height; ++v)
     for (int u = 0; u < K.width; ++u) {
       const double z = depth[v * K.width + u] * 0.001;
-      cloud.at(u, v) = z > 0 ? pcl::PointXYZ((u - K.cx) / K.fx * z, (v - K.cy) / K.fy * z, z)
-                             : pcl::PointXYZ(nan, nan, nan);
+      cloud.at(u, v) =
+          z > 0 ? pcl::PointXYZ((u - K.cx) / K.fx * z, (v - K.cy) / K.fy * z, z) : pcl::PointXYZ(nan, nan, nan);
     }
   return cloud;
 }

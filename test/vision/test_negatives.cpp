@@ -23,7 +23,8 @@ TEST(HoleDetectorNegatives, WallWithoutHoleIsNeverFoundIn100Seeds)
   for (std::uint32_t seed = 1; seed <= 100; ++seed) {
     SensorEffects e;
     e.seed = seed;
-    const HoleDetection det = detector.detect(renderDepth(wall, scanPose(d(rng), l(rng), angle(rng), angle(rng)), K, e), K);
+    const HoleDetection det =
+        detector.detect(renderDepth(wall, scanPose(d(rng), l(rng), angle(rng), angle(rng)), K, e), K);
     EXPECT_FALSE(det.found) << "seed " << seed;
     noOpening += det.failure == HoleDetectionFailure::NoHoleSizedOpening;
   }
