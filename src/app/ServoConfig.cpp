@@ -8,7 +8,7 @@
 namespace p2pvs
 {
 
-const std::vector<std::string> kRobotModes = {"kinematic"};
+const std::vector<std::string> kRobotModes = {"kinematic", "kr120"};
 const std::vector<std::string> kCameraModes = {"ideal"};
 
 namespace
@@ -23,11 +23,18 @@ vpHomogeneousMatrix readPose(const ConfigNode &node, const std::string &key, std
 
 SaturationConfig readSaturation(const ConfigNode &servo)
 {
-  const ConfigNode::Mode m = servo.mode("saturation", "beta", {"beta"});
+  const ConfigNode::Mode m = servo.mode("saturation", "beta", {"beta", "acceleration"});
   SaturationConfig s;
   s.type = m.type;
-  s.betaP = m.options->getDouble("beta_p", 0.001, Bounds::positive(), "beta'_p, per cycle");
-  s.betaR = m.options->getDouble("beta_r", 0.001, Bounds::positive(), "beta'_r, per cycle");
+  if (s.type == "beta") {
+    s.betaP = m.options->getDouble("beta_p", 0.001, Bounds::positive(), "beta'_p, per cycle");
+    s.betaR = m.options->getDouble("beta_r", 0.001, Bounds::positive(), "beta'_r, per cycle");
+  } else {
+    s.aMax = m.options->getDouble("a_max", s.aMax, Bounds::positive(), "m/s^2");
+    s.alphaMax = vpMath::rad(m.options->getDouble("alpha_max", 100.0, Bounds::positive(), "deg/s^2"));
+    s.gainT = m.options->getDouble("gain_t", s.gainT, Bounds::positive(), "1/s, K of the linear zone, K tau <= 1");
+    s.gainR = m.options->getDouble("gain_r", s.gainR, Bounds::positive(), "1/s, K of the linear zone, K tau <= 1");
+  }
   m.options->finish();
   return s;
 }
@@ -56,6 +63,18 @@ ServoConfig loadServoConfig(const ConfigNode &root)
   c.wMax = vpMath::rad(servo.getDouble("w_max", 40.0, Bounds::positive(), "deg/s"));
   c.saturation = readSaturation(servo);
   servo.finish();
+
+  const ConfigNode meas = root.childOrEmpty("measurement");
+  MeasurementSettings &m = c.measurement;
+  m.stopTime = meas.getDouble("stop_time", m.stopTime, Bounds::positive(), "s");
+  m.timeout = meas.getDouble("timeout", m.timeout, Bounds::positive(), "s");
+  m.maxAge = meas.getDouble("max_age", m.maxAge, Bounds::positive(), "s");
+  m.jumpTranslation = meas.getDouble("jump_translation", m.jumpTranslation, Bounds::positive(), "m");
+  m.jumpAxis = vpMath::rad(meas.getDouble("jump_axis", vpMath::deg(m.jumpAxis), Bounds{0, 180, true}, "deg"));
+  m.acceptAfter = meas.getInt("accept_after", m.acceptAfter, Bounds::positive());
+  if (m.timeout < m.stopTime)
+    meas.fail("timeout", "a timeout no shorter than stop_time (" + std::to_string(m.stopTime) + " s)");
+  meas.finish();
 
   const ConfigNode poses = root.child("poses");
   c.initialCMh = readPose(poses, "initial_cMh", std::nullopt);

@@ -9,6 +9,7 @@
 #include <p2pvs/features/PointToPlaneServo.h>
 
 #include "ConfigNode.h"
+#include "MeasurementTracker.h"
 
 namespace p2pvs
 {
@@ -18,6 +19,11 @@ struct SaturationConfig {
   std::string type = "beta";
   double betaP = 0.001;
   double betaR = 0.001;
+  // type "acceleration" (vpAccelerationSaturation)
+  double aMax = 1.0;        //!< m/s^2
+  double alphaMax = 1.7453; //!< rad/s^2 (100 deg/s^2)
+  double gainT = 10.0;      //!< 1/s
+  double gainR = 10.0;      //!< 1/s
 };
 
 //! Everything `p2pvs servo` needs, checked. Units inside: metres, radians, seconds.
@@ -34,6 +40,7 @@ struct ServoConfig {
   double vMax = 0.05;         //!< m/s, tool translational speed cap
   double wMax = 0.6981317008; //!< rad/s, tool rotational speed cap (40 deg/s)
   SaturationConfig saturation;
+  MeasurementSettings measurement;
 
   vpHomogeneousMatrix initialCMh; //!< hole seen from the camera at the start
   vpHomogeneousMatrix desiredCMh; //!< hole seen from the camera at the goal

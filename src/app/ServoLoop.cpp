@@ -5,9 +5,11 @@
 
 #include <visp3/core/vpException.h>
 
+#include <p2pvs/features/vpAccelerationSaturation.h>
 #include <p2pvs/features/vpBetaSaturation.h>
 
 #include "ConvergenceTracker.h"
+#include "MeasurementTracker.h"
 
 namespace p2pvs
 {
@@ -32,8 +34,15 @@ double norm3(const vpColVector &v, unsigned int first)
 
 std::unique_ptr<SaturationPolicy> makeSaturationPolicy(const ServoConfig &c)
 {
-  if (c.saturation.type == "beta")
-    return std::make_unique<vpBetaSaturation>(c.tau, c.vMax, c.wMax, c.saturation.betaP, c.saturation.betaR);
+  const SaturationConfig &s = c.saturation;
+  if (s.type == "beta")
+    return std::make_unique<vpBetaSaturation>(c.tau, c.vMax, c.wMax, s.betaP, s.betaR);
+  if (s.type == "acceleration") {
+    if (s.gainT * c.tau > 1 || s.gainR * c.tau > 1)
+      throw ConfigError(c.file + ": key 'servo.saturation.gain_t' / 'gain_r': expected K tau <= 1 (K <= " +
+                        std::to_string(1 / c.tau) + " 1/s)");
+    return std::make_unique<vpAccelerationSaturation>(c.tau, c.vMax, c.wMax, s.aMax, s.alphaMax, s.gainT, s.gainR);
+  }
   throw ConfigError(c.file + ": key 'servo.saturation': unknown policy '" + c.saturation.type + "'");
 }
 
@@ -43,7 +52,7 @@ vpHomogeneousMatrix ServoLoop::initialWMt(const ServoConfig &c)
 }
 
 ServoLoop::ServoLoop(const ServoConfig &config, Robot &robot, HoleSensor &sensor)
-    : m_config(config), m_robot(robot), m_sensor(sensor)
+    : m_config(config), m_robot(robot), m_sensor(sensor), m_wMhAt([wMh = config.wMh](double) { return wMh; })
 {
 }
 
@@ -64,35 +73,61 @@ ServoSummary ServoLoop::run(const std::function<void(const CycleRecord &)> &onCy
   const long cycles = std::lround(c.duration / c.tau);
 
   CycleRecord rec;
+  vpColVector previousTwist(6, 0.0), twistAtLoss(6, 0.0);
+  MeasurementTracker tracker(c.measurement);
+  double lostSince = -1; // s; negative while the hole is seen
+  bool lastCycle = false;
   for (long k = 0; k <= cycles; ++k) {
     rec.t = k * c.tau;
     rec.servoActive = rec.t >= c.startDelay - 1e-9;
     const vpHomogeneousMatrix wMc = m_robot.wMt() * tMc;
-    rec.cMhTrue = wMc.inverse() * c.wMh;
+    rec.cMhTrue = wMc.inverse() * m_wMhAt(rec.t);
     truth.buildFrom(rec.cMhTrue);
     rec.eTrue = truth.get_s();
 
     rec.detected = false;
     rec.rejected = false;
+    rec.lost = false;
     rec.e = vpColVector(rec.eTrue.size(), 0.0);
     rec.toolTwist = vpColVector(6, 0.0);
-    const HoleMeasurement m = m_sensor.measure(wMc, rec.t);
+    const MeasurementTracker::State ms = tracker.update(m_sensor.measure(wMc, rec.t), wMc, rec.t);
+    rec.measurementAge = ms.age;
+    rec.fresh = ms.fresh;
+    rec.outlier = ms.outlier;
+    sum.outliers += ms.outlier;
     vpColVector raw;
-    if (m.found) {
+    if (ms.valid) {
       try {
-        raw = servo.rawToolCorrection(m.cMh);
+        raw = servo.rawToolCorrection(ms.cMh);
         rec.e = servo.error();
-        rec.cMhMeasured = m.cMh;
+        rec.cMhMeasured = ms.cMh;
         rec.detected = true;
       } catch (const vpException &) {
-        // A measurement that is not a rigid pose is no measurement: the robot holds still this cycle.
+        // A measurement that is not a rigid pose is no measurement.
       }
     }
     if (rec.servoActive && rec.detected) {
+      lostSince = -1;
       const SaturationResult r = policy->apply(raw);
       rec.rejected = r.rejected;
       rec.toolTwist = r.correction / c.tau;
+    } else if (rec.servoActive) {
+      // Lost: ramp the last command down to rest within stop_time, never steering by what is no longer seen.
+      if (lostSince < 0) {
+        lostSince = rec.t;
+        twistAtLoss = previousTwist;
+      }
+      const double ramp = std::max(0.0, 1.0 - (rec.t - lostSince) / c.measurement.stopTime);
+      rec.toolTwist = twistAtLoss * ramp;
+      policy->hold(rec.toolTwist);
+      rec.lost = true;
+      if (rec.t - lostSince >= c.measurement.timeout) {
+        sum.status = "lost";
+        lastCycle = true;
+      }
     }
+    rec.toolAcc = (rec.toolTwist - previousTwist) / c.tau;
+    previousTwist = rec.toolTwist;
     if (!rec.detected)
       ++sum.cyclesWithoutMeasurement;
     sum.rejectedCorrections += rec.rejected;
@@ -100,10 +135,12 @@ ServoSummary ServoLoop::run(const std::function<void(const CycleRecord &)> &onCy
     conv.add(rec.t, maxAbs(rec.eTrue));
     sum.maxVNorm = std::max(sum.maxVNorm, norm3(rec.toolTwist, 0));
     sum.maxWNorm = std::max(sum.maxWNorm, norm3(rec.toolTwist, 3));
+    sum.maxAccNorm = std::max(sum.maxAccNorm, norm3(rec.toolAcc, 0));
+    sum.maxAngAccNorm = std::max(sum.maxAngAccNorm, norm3(rec.toolAcc, 3));
     sum.finalErrorMax = maxAbs(rec.eTrue);
 
     rec.robotMessage.clear();
-    if (k < cycles) {
+    if (k < cycles && !lastCycle) {
       const RobotStepReport report = m_robot.step(rec.toolTwist, c.tau);
       if (!report.ok)
         rec.robotMessage = report.reason;
@@ -116,6 +153,8 @@ ServoSummary ServoLoop::run(const std::function<void(const CycleRecord &)> &onCy
     ++sum.cycles;
     if (onCycle)
       onCycle(rec);
+    if (lastCycle)
+      break;
   }
   for (size_t k = 0; k < 3; ++k)
     sum.tConvergedAt.push_back({conv.tolerances()[k], conv.timeToStayUnder(k)});

@@ -5,7 +5,9 @@
 #include <CLI/CLI.hpp>
 #include <visp3/core/vpException.h>
 
+#include "CampaignCommand.h"
 #include "ConfigNode.h"
+#include "RenderCommand.h"
 #include "ServoCommand.h"
 
 int main(int argc, char **argv)
@@ -13,6 +15,8 @@ int main(int argc, char **argv)
   CLI::App app{"p2pvs: 3D point-to-plane visual servoing (Rosales, Heikkila, Suomalainen) on ViSP"};
   app.require_subcommand(1);
   p2pvs::addServoCommand(app);
+  p2pvs::addCampaignCommands(app);
+  p2pvs::addRenderCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError &e) {

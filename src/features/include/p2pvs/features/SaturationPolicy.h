@@ -26,7 +26,16 @@ public:
   virtual ~SaturationPolicy() = default;
 
   virtual SaturationResult apply(const vpColVector &raw) = 0;
+  //! The correction for a cycle without a measurement: zero by default (stop), or a deceleration within limits.
+  virtual SaturationResult brake()
+  {
+    SaturationResult r;
+    r.correction = vpColVector(6, 0.0);
+    return r;
+  }
   virtual void reset() {}
+  //! Tells a policy with state that the robot was commanded `twist` (m/s, rad/s) this cycle instead of its output.
+  virtual void hold(const vpColVector &twist) { (void)twist; }
   virtual double tau() const = 0;
 
   //! The per-cycle correction (m, rad).
