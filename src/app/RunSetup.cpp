@@ -4,6 +4,7 @@
 #include <p2pvs/sim/KinematicRobot.h>
 
 #include "Kr120Setup.h"
+#include "D435HoleSensor.h"
 #include "ServoLoop.h"
 
 namespace p2pvs
@@ -22,6 +23,8 @@ std::unique_ptr<HoleSensor> makeSensor(const ServoConfig &c)
 {
   if (c.camera == "ideal")
     return std::make_unique<IdealHoleSensor>(c.wMh);
+  if (c.camera == "d435")
+    return std::make_unique<D435HoleSensor>(c.scene, c.d435, c.cameraFps, detectorParamsFor(c.scene, c.d435));
   throw ConfigError(c.file + ": key 'camera': '" + c.camera + "' is not available in this build");
 }
 

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include <p2pvs/sim/HoleSensor.h>
+#include <p2pvs/sim/SimulatedD435.h>
+#include <p2pvs/vision/HoleDetector.h>
+
+#include "SceneConfig.h"
+
+namespace p2pvs
+{
+
+/*!
+  The full chain of the design card: at the camera's frame rate, an OSMesa render of the scene at the camera's true
+  pose of that instant, the D435 model, and the PCL hole detector. Between frames the last measurement is returned
+  with its stamp, for the loop to hold and correct by the robot's motion.
+*/
+class D435HoleSensor : public HoleSensor
+{
+public:
+  D435HoleSensor(const Scene &scene, const D435Config &d435, double fps, const HoleDetectorParams &detector);
+
+  HoleMeasurement measure(const vpHomogeneousMatrix &wMc, double t) override;
+  std::string name() const override { return "d435"; }
+
+  //! Primitives that move with time (an occluder, the robot's links), set before each frame is rendered.
+  void setMovingPrimitives(std::function<std::vector<Primitive>(double t)> at) { m_moving = std::move(at); }
+
+  const D435Capture &lastCapture() const { return m_capture; }
+  const HoleDetection &lastDetection() const { return m_detection; }
+  const CameraModel &camera() const { return m_camera; }
+  int frames() const { return m_frames; }
+
+private:
+  CameraModel m_camera;
+  SimulatedD435 m_d435;
+  HoleDetector m_detector;
+  CameraIntrinsics m_intrinsics;
+  double m_period;
+  double m_nextFrame = 0;
+  int m_frames = 0;
+  D435Capture m_capture;
+  HoleDetection m_detection;
+  HoleMeasurement m_last;
+  std::function<std::vector<Primitive>(double)> m_moving;
+};
+
+//! Detector settings for a scene: the expected diameter is that of the scene's first hole.
+HoleDetectorParams detectorParamsFor(const Scene &scene, const D435Config &d435);
+
+} // namespace p2pvs
