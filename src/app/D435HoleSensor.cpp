@@ -20,7 +20,11 @@ D435HoleSensor::D435HoleSensor(const Scene &scene, const D435Config &d435, doubl
     : m_camera(d435.camera), m_d435(scene, d435.camera, d435.settings), m_detector(detector), m_period(1.0 / fps)
 {
   const vpCameraParameters &k = m_camera.intrinsics;
-  m_intrinsics = {k.get_px(), k.get_py(), k.get_u0(), k.get_v0(), static_cast<int>(m_camera.width),
+  m_intrinsics = {k.get_px(),
+                  k.get_py(),
+                  k.get_u0(),
+                  k.get_v0(),
+                  static_cast<int>(m_camera.width),
                   static_cast<int>(m_camera.height)};
   m_last.found = false;
   m_last.stamp = -1;

@@ -3,8 +3,8 @@
 
 #include <p2pvs/sim/KinematicRobot.h>
 
-#include "Kr120Setup.h"
 #include "D435HoleSensor.h"
+#include "Kr120Setup.h"
 #include "ServoLoop.h"
 
 namespace p2pvs

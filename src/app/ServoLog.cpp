@@ -73,6 +73,9 @@ void writeSummaryJson(const std::string &path, const ServoSummary &s, const Serv
   }
   j["t_converged_at"] = at;
   j["final_error_max"] = s.finalErrorMax;
+  j["final_lateral_mm"] = s.finalLateralMm;
+  j["final_axis_deg"] = s.finalAxisDeg;
+  j["final_depth_mm"] = s.finalDepthMm;
   j["max_v_norm"] = s.maxVNorm;
   j["max_w_norm"] = vpMath::deg(s.maxWNorm);
   j["max_acc_norm"] = s.maxAccNorm;

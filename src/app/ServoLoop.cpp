@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "ServoLoop.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <visp3/core/vpException.h>
+#include <visp3/core/vpMath.h>
 
 #include <p2pvs/features/vpAccelerationSaturation.h>
 #include <p2pvs/features/vpBetaSaturation.h>
@@ -44,6 +46,21 @@ std::unique_ptr<SaturationPolicy> makeSaturationPolicy(const ServoConfig &c)
     return std::make_unique<vpAccelerationSaturation>(c.tau, c.vMax, c.wMax, s.aMax, s.alphaMax, s.gainT, s.gainR);
   }
   throw ConfigError(c.file + ": key 'servo.saturation': unknown policy '" + c.saturation.type + "'");
+}
+
+Alignment alignmentError(const vpHomogeneousMatrix &wMt, const vpHomogeneousMatrix &wMh, const ServoConfig &c)
+{
+  // Both in the tool frame: where the hole is, and where it should be (cdMh seen from the tool).
+  const vpHomogeneousMatrix tMh = wMt.inverse() * wMh;
+  const vpHomogeneousMatrix tMhDesired = c.cMt.inverse() * c.desiredCMh;
+  Alignment a;
+  a.lateral = std::hypot(tMh[0][3] - tMhDesired[0][3], tMh[1][3] - tMhDesired[1][3]);
+  a.depth = std::fabs(tMh[2][3] - tMhDesired[2][3]);
+  double cosAxis = 0;
+  for (unsigned int i = 0; i < 3; ++i)
+    cosAxis += tMh[i][2] * tMhDesired[i][2];
+  a.axis = std::acos(std::clamp(cosAxis, -1.0, 1.0));
+  return a;
 }
 
 vpHomogeneousMatrix ServoLoop::initialWMt(const ServoConfig &c)
@@ -159,6 +176,10 @@ ServoSummary ServoLoop::run(const std::function<void(const CycleRecord &)> &onCy
   for (size_t k = 0; k < 3; ++k)
     sum.tConvergedAt.push_back({conv.tolerances()[k], conv.timeToStayUnder(k)});
   sum.tConverged = conv.timeToStayUnder(3);
+  const Alignment a = alignmentError(m_robot.wMt(), m_wMhAt(rec.t), c);
+  sum.finalLateralMm = 1000 * a.lateral;
+  sum.finalDepthMm = 1000 * a.depth;
+  sum.finalAxisDeg = vpMath::deg(a.axis);
   sum.converged = sum.tConverged.has_value();
   return sum;
 }

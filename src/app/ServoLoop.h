@@ -45,11 +45,14 @@ struct ServoSummary {
   std::optional<double> tConverged; //!< s after the servo starts, for the config's tolerance
   std::vector<std::pair<double, std::optional<double>>> tConvergedAt; //!< (tolerance, time) for 1 cm, 1 mm, 0.1 mm
   double tolerance = 0;
-  double finalErrorMax = 0; //!< m, true error at the end
-  double maxVNorm = 0;      //!< m/s, commanded
-  double maxWNorm = 0;      //!< rad/s, commanded
-  double maxAccNorm = 0;    //!< m/s^2, commanded translational acceleration
-  double maxAngAccNorm = 0; //!< rad/s^2, commanded rotational acceleration
+  double finalErrorMax = 0;  //!< m, true error at the end
+  double finalLateralMm = 0; //!< mm, true distance of the hole mouth from the tool axis at the end (desired: 0)
+  double finalAxisDeg = 0;   //!< deg, true angle between the tool's z and the hole axis at the end
+  double finalDepthMm = 0;   //!< mm, true stand-off error along the tool axis at the end
+  double maxVNorm = 0;       //!< m/s, commanded
+  double maxWNorm = 0;       //!< rad/s, commanded
+  double maxAccNorm = 0;     //!< m/s^2, commanded translational acceleration
+  double maxAngAccNorm = 0;  //!< rad/s^2, commanded rotational acceleration
   double maxMeasuredVNorm = 0;
   double maxMeasuredWNorm = 0;
   unsigned int cycles = 0;
@@ -58,6 +61,12 @@ struct ServoSummary {
   unsigned int outliers = 0;
   std::string status = "ok"; //!< "ok", or why the run ended early
 };
+
+//! The true alignment of the tool against the hole, from the poses: lateral and depth errors (m), axis angle (rad).
+struct Alignment {
+  double lateral = 0, depth = 0, axis = 0;
+};
+Alignment alignmentError(const vpHomogeneousMatrix &wMt, const vpHomogeneousMatrix &wMh, const ServoConfig &c);
 
 //! The policy the config names.
 std::unique_ptr<SaturationPolicy> makeSaturationPolicy(const ServoConfig &config);

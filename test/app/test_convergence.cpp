@@ -32,7 +32,6 @@ struct Outcome {
   double depthMm = 0;   //!< depth error of the hole mouth along the tool axis
 };
 
-// Runs the loop and measures the final alignment independently of the feature: from the robot's tool pose.
 Outcome run(const p2pvs::ServoConfig &c)
 {
   p2pvs::KinematicRobot robot(p2pvs::ServoLoop::initialWMt(c));
@@ -40,12 +39,9 @@ Outcome run(const p2pvs::ServoConfig &c)
   p2pvs::ServoLoop loop(c, robot, sensor);
   Outcome o;
   o.summary = loop.run();
-  const vpHomogeneousMatrix tMh = robot.wMt().inverse() * c.wMh;
-  const vpHomogeneousMatrix tMhDesired = c.cMt.inverse() * c.desiredCMh;
-  o.lateralMm = 1000 * std::hypot(tMh[0][3] - tMhDesired[0][3], tMh[1][3] - tMhDesired[1][3]);
-  o.depthMm = 1000 * std::fabs(tMh[2][3] - tMhDesired[2][3]);
-  o.axisDeg = vpMath::deg(std::acos(
-      std::min(1.0, tMh[2][2] * tMhDesired[2][2] + tMh[1][2] * tMhDesired[1][2] + tMh[0][2] * tMhDesired[0][2])));
+  o.lateralMm = o.summary.finalLateralMm;
+  o.depthMm = o.summary.finalDepthMm;
+  o.axisDeg = o.summary.finalAxisDeg;
   return o;
 }
 

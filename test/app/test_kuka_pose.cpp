@@ -51,3 +51,29 @@ TEST(KukaPose, ParsesTheCommandLineFormAndRejectsGarbage)
   EXPECT_THROW(p2pvs::poseFromKukaString("0.11,0.005,0.9,0,8,27m"), std::invalid_argument);
   EXPECT_THROW(p2pvs::poseFromKukaString("nan,0,0,0,0,0"), std::invalid_argument);
 }
+
+#include "ServoLoop.h"
+
+TEST(Alignment, MeasuresLateralDepthAndAxisErrorsOfTheToolAgainstTheHole)
+{
+  p2pvs::ServoConfig c;
+  c.cMt = vpHomogeneousMatrix(0, 0.15, 0, 0, 0, 0);
+  c.desiredCMh = vpHomogeneousMatrix(0, 0.15, 0.6, 0, 0, 0);
+  const vpHomogeneousMatrix wMh(1, 2, 3, 0.3, -0.2, 0.1);
+  // The tool exactly where it should be: the hole 0.6 m ahead on its z axis.
+  const vpHomogeneousMatrix wMtGoal = wMh * c.desiredCMh.inverse() * c.cMt;
+  const p2pvs::Alignment zero = p2pvs::alignmentError(wMtGoal, wMh, c);
+  EXPECT_NEAR(zero.lateral, 0, 1e-12);
+  EXPECT_NEAR(zero.depth, 0, 1e-12);
+  EXPECT_NEAR(zero.axis, 0, 1e-7);
+  // 3 mm sideways and 4 mm back along the tool axis: 3 mm lateral, 4 mm depth; turning about the hole axis is free.
+  const vpHomogeneousMatrix moved = wMtGoal * vpHomogeneousMatrix(0.003, 0, -0.004, 0, 0, 0);
+  const p2pvs::Alignment m = p2pvs::alignmentError(moved, wMh * vpHomogeneousMatrix(0, 0, 0, 0, 0, 1.0), c);
+  EXPECT_NEAR(m.lateral, 0.003, 1e-12);
+  EXPECT_NEAR(m.depth, 0.004, 1e-12);
+  EXPECT_NEAR(m.axis, 0, 1e-7);
+  // Tilted by 2 degrees about the tool's x.
+  const p2pvs::Alignment t =
+      p2pvs::alignmentError(wMtGoal * vpHomogeneousMatrix(0, 0, 0, vpMath::rad(2), 0, 0), wMh, c);
+  EXPECT_NEAR(vpMath::deg(t.axis), 2.0, 1e-9);
+}
