@@ -18,6 +18,8 @@ add_library(p2pvs_app STATIC
   Progress.cpp
   RenderCommand.cpp
   RunSetup.cpp
+  Scan.cpp
+  ScanCommand.cpp
   SceneConfig.cpp
   ServoCommand.cpp
   ServoConfig.cpp
@@ -35,4 +37,5 @@ target_compile_options(p2pvs_app PRIVATE -Wall -Wextra)
 add_executable(p2pvs main.cpp)
 target_link_libraries(p2pvs PRIVATE p2pvs_app)
 install(TARGETS p2pvs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_servo.py ${PROJECT_SOURCE_DIR}/scripts/plot_campaign.py DESTINATION ${CMAKE_INSTALL_DATADIR}/p2pvs)
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_servo.py ${PROJECT_SOURCE_DIR}/scripts/plot_campaign.py
+  ${PROJECT_SOURCE_DIR}/scripts/plot_scan.py DESTINATION ${CMAKE_INSTALL_DATADIR}/p2pvs)

@@ -8,6 +8,7 @@
 #include "CampaignCommand.h"
 #include "ConfigNode.h"
 #include "RenderCommand.h"
+#include "ScanCommand.h"
 #include "ServoCommand.h"
 
 int main(int argc, char **argv)
@@ -17,6 +18,7 @@ int main(int argc, char **argv)
   p2pvs::addServoCommand(app);
   p2pvs::addCampaignCommands(app);
   p2pvs::addRenderCommand(app);
+  p2pvs::addScanCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError &e) {

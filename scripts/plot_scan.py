@@ -1,0 +1,67 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
+"""The scan of Sec. III-B as pictures: success rate per viewpoint (cf. the paper's Fig. 5) and error against distance.
+
+Usage: plot_scan.py OUT_DIR   (reads OUT_DIR/scan.csv, writes OUT_DIR/scan.png and OUT_DIR/scan_errors.png)
+"""
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def main():
+    out = Path(sys.argv[1])
+    s = np.atleast_1d(np.genfromtxt(out / "scan.csv", delimiter=",", names=True))
+    thetas, phis = np.unique(s["theta"]), np.unique(s["phi"])
+    fig, axes = plt.subplots(len(thetas), len(phis), figsize=(3.2 * len(phis) + 1.5, 2.9 * len(thetas)),
+                             squeeze=False, sharex=True, sharey=True)
+    for i, th in enumerate(thetas[::-1]):
+        for j, ph in enumerate(phis):
+            ax = axes[i][j]
+            m = (s["theta"] == th) & (s["phi"] == ph)
+            sc = ax.scatter(s["l"][m] * 100, s["d"][m] * 100, c=s["success_rate"][m], cmap="RdYlGn", vmin=0, vmax=1,
+                            s=180, edgecolors="k")
+            out_of_view = m & (s["in_view"] == 0)
+            ax.scatter(s["l"][out_of_view] * 100, s["d"][out_of_view] * 100, marker="x", c="k", s=40)
+            ax.set_title(f"θ = {th:g}°, φ = {ph:g}°", fontsize=9)
+            ax.grid(True, alpha=0.3)
+            if i == len(thetas) - 1:
+                ax.set_xlabel("l [cm]")
+            if j == 0:
+                ax.set_ylabel("d [cm]")
+    fig.colorbar(sc, ax=axes, label="success rate (right pose found)", shrink=0.8)
+    total = s["found"].sum() / s["trials"].sum()
+    fig.suptitle(f"Hole found per viewpoint (cf. paper Fig. 5): {total:.1%} of all frames; x: hole not wholly in view")
+    fig.savefig(out / "scan.png", dpi=100)
+    plt.close(fig)
+
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    ok = s["returned"] > 0
+    a1.scatter(s["d"][ok] * 100, s["pos_err_mean_mm"][ok], s=14, label="mean")
+    a1.scatter(s["d"][ok] * 100, s["pos_err_p95_mm"][ok], s=14, marker="^", label="95th percentile")
+    a1.set_xlabel("d [cm]")
+    a1.set_ylabel("centre error [mm]")
+    a1.set_yscale("log")
+    a1.grid(True, alpha=0.3)
+    a1.legend()
+    a2.scatter(s["d"][ok] * 100, s["axis_err_mean_deg"][ok], s=14, label="mean")
+    a2.scatter(s["d"][ok] * 100, s["axis_err_p95_deg"][ok], s=14, marker="^", label="95th percentile")
+    a2.set_xlabel("d [cm]")
+    a2.set_ylabel("axis error [deg]")
+    a2.set_yscale("log")
+    a2.grid(True, alpha=0.3)
+    a2.legend()
+    fig.suptitle("Detection error against distance (frames where a pose was returned)")
+    fig.tight_layout()
+    fig.savefig(out / "scan_errors.png", dpi=100)
+    plt.close(fig)
+    print(f"wrote {out}/scan.png, scan_errors.png")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Issue 7: the viewpoint scan over a reduced grid reproduces the geometry.
+#include <gtest/gtest.h>
+
+#include <visp3/core/vpMath.h>
+
+#include "Scan.h"
+
+TEST(Scan, AReducedGridReproducesTheGeometry)
+{
+  const std::string text =
+      "seed: 3\n"
+      "scan: {d: [0.3, 0.6, 0.3], l: [0.0, 0.3, 0.3], theta: [0, 0, 1], phi: [0, 0, 1], trials: 5}\n"
+      "camera: {type: d435}\n";
+  const p2pvs::ScanConfig c = p2pvs::loadScanConfig(p2pvs::ConfigNode::loadString(text, "reduced-scan"));
+  const std::vector<p2pvs::ScanRow> rows = p2pvs::runScan(c);
+  ASSERT_EQ(rows.size(), 4u);
+  int outOfView = 0;
+  for (const p2pvs::ScanRow &r : rows) {
+    // The geometry alone says whether the mouth is in the image: 0.3 m along x_h at 0.3 m is 45 deg off the axis,
+    // beyond the D435's 43.5 deg half field of view.
+    const bool expectedInView = !(r.v.d == 0.3 && r.v.l == 0.3);
+    EXPECT_EQ(r.inView, expectedInView) << r.v.d << " " << r.v.l;
+    if (!r.inView) {
+      ++outOfView;
+      EXPECT_EQ(r.found, 0) << "found a hole that is not in the image at d " << r.v.d << ", l " << r.v.l;
+    }
+    if (r.v.d == 0.6 && r.v.l == 0.0)
+      EXPECT_EQ(r.found, r.trials) << "frontal at 0.6 m";
+  }
+  EXPECT_EQ(outOfView, 1);
+}
+
+TEST(Scan, TheGridHasThePapersHundredAndFortyFourViewpoints)
+{
+  const p2pvs::ScanConfig c = p2pvs::loadScanConfigFile("config/scan.yaml");
+  const std::vector<p2pvs::Viewpoint> grid = p2pvs::scanGrid(c);
+  EXPECT_EQ(grid.size(), 144u);
+  EXPECT_DOUBLE_EQ(grid.front().d, 0.3);
+  EXPECT_NEAR(grid.back().d, 1.2, 1e-12);
+  EXPECT_NEAR(vpMath::deg(grid.back().phi), 10.0, 1e-9);
+}
