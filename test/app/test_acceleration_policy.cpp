@@ -12,6 +12,7 @@
 #include <p2pvs/sim/KinematicRobot.h>
 
 #include "ServoLoop.h"
+#include "support/ErrorShape.h"
 #include "support/RandomPoses.h"
 
 namespace
@@ -55,28 +56,13 @@ Trace run(const p2pvs::ServoConfig &c, p2pvs::HoleTrajectory wMh = {})
   p2pvs::ServoLoop loop(c, robot, sensor);
   loop.setHoleTrajectory(wMh);
   Trace tr;
-  std::vector<int> lastSign(5, 0), changes(5, 0);
-  std::vector<bool> crossed(5, false);
-  std::vector<int> initialSign(5, 0);
-  tr.summary = loop.run([&](const p2pvs::CycleRecord &r) {
-    if (!r.servoActive)
-      return;
-    for (unsigned int k = 0; k < 5; ++k) {
-      const double e = r.eTrue[k];
-      const int sign = e > 1e-5 ? 1 : (e < -1e-5 ? -1 : 0);
-      if (!initialSign[k])
-        initialSign[k] = sign;
-      if (sign && initialSign[k] && sign != initialSign[k])
-        crossed[k] = true;
-      if (crossed[k]) {
-        tr.maxOvershoot = std::max(tr.maxOvershoot, std::fabs(e));
-        if (sign && lastSign[k] && sign != lastSign[k])
-          tr.maxSignChanges = std::max(tr.maxSignChanges, ++changes[k]);
-      }
-      if (sign)
-        lastSign[k] = sign;
-    }
+  p2pvs::test::ErrorShape shape(1e-5);
+  tr.summary = loop.run([&shape](const p2pvs::CycleRecord &r) {
+    if (r.servoActive)
+      shape.add(r.eTrue);
   });
+  tr.maxOvershoot = shape.maxOvershoot();
+  tr.maxSignChanges = shape.maxSignChanges();
   return tr;
 }
 

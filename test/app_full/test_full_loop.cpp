@@ -10,6 +10,7 @@
 #include "D435HoleSensor.h"
 #include "RunSetup.h"
 #include "ServoLoop.h"
+#include "support/ErrorShape.h"
 
 namespace
 {
@@ -176,4 +177,28 @@ TEST(FullLoop, AnInjectedPoseOutlierIsRejectedWithNoJumpInTheCommand)
     worst = std::max(worst, norm3(clean.cycles[k].toolTwist - bad.cycles[k].toolTwist, 0));
   // One frame held instead of a fresh one: sub-millimetre noise, against 10 cm had it been used.
   EXPECT_LT(worst, 0.002) << "m/s";
+}
+
+// Issue 8 on the whole chain: the acceleration policy with the KR120, with the ideal camera and with the D435 at
+// 30 fps, converges without oscillation (at most 2 sign changes of any error component after its first zero).
+TEST(FullLoop, TheAccelerationPolicyConvergesWithoutOscillationOnTheKr120WithBothCameras)
+{
+  for (const std::string camera : {"ideal", "d435"}) {
+    p2pvs::ServoConfig c = fastConfig(16.0);
+    c.camera = camera;
+    std::unique_ptr<p2pvs::HoleSensor> sensor = p2pvs::makeSensor(c);
+    std::unique_ptr<p2pvs::Robot> robot = p2pvs::makeRobot(c);
+    p2pvs::ServoLoop loop(c, *robot, *sensor);
+    // The D435's pose noise (0.1 to 0.2 mm here) is no oscillation: a dead band of 0.5 mm for it, 10 um without.
+    p2pvs::test::ErrorShape shape(camera == "d435" ? 5e-4 : 1e-5);
+    const p2pvs::ServoSummary s = loop.run([&shape](const p2pvs::CycleRecord &r) {
+      if (r.servoActive)
+        shape.add(r.eTrue);
+    });
+    EXPECT_TRUE(s.converged) << camera << ": " << s.finalErrorMax;
+    EXPECT_LE(shape.maxSignChanges(), 2) << camera;
+    EXPECT_LE(s.maxAccNorm, c.saturation.aMax * (1 + 1e-9)) << camera;
+    EXPECT_LE(s.maxAngAccNorm, c.saturation.alphaMax * (1 + 1e-9)) << camera;
+    expectCommandsWithinCaps(s, c);
+  }
 }
