@@ -56,3 +56,22 @@ integrator:
   step: 0.004              # s, no longer than this (the cycle is split into equal steps)
   accuracy: 1.0e-6
 home_deg: [0, -60, 90, 0, -30, 0]   # default IK seed: elbow up, wrist bent down, tool horizontal along x_b
+
+# Drawing only (the video's outside view): boxes and cylinders standing in for the CAD meshes, which are not used.
+# PROXY shapes sized by eye from KUKA's dimension drawing of the series. Per link (base = the fixed foot, frame
+# `base`): an optional box {size: [x, y, z]} and an optional cylinder {size: [diameter, length], along its z},
+# each with its centre pose in the link frame; colour is linear RGB. The simulation takes nothing from here.
+geometry:
+  base:   {colour: [0.25, 0.25, 0.27],
+           box: {size: [0.85, 0.80, 0.22], pose: [0, 0, 0.11, 0, 0, 0]},
+           cylinder: {size: [0.66, 0.25], pose: [0, 0, 0.345, 0, 0, 0]}}
+  link_1: {box: {size: [0.85, 0.56, 0.30], pose: [0.12, 0, -0.12, 0, 0, 0]},
+           cylinder: {size: [0.70, 0.20], pose: [0, 0, -0.20, 0, 0, 0]}}
+  link_2: {box: {size: [1.05, 0.24, 0.30], pose: [0.575, 0, 0, 0, 0, 0]},
+           cylinder: {size: [0.50, 0.52], pose: [0, 0, 0, 0, 0, 90]}}
+  link_3: {box: {size: [0.55, 0.34, 0.34], pose: [0.08, 0, -0.02, 0, 0, 0]},
+           cylinder: {size: [0.42, 0.46], pose: [0, 0, 0, 0, 0, 90]}}
+  link_4: {cylinder: {size: [0.22, 0.72], pose: [-0.44, 0, 0, 0, 90, 0]}}
+  link_5: {cylinder: {size: [0.20, 0.26], pose: [0, 0, 0, 0, 0, 90]}}
+  link_6: {colour: [0.30, 0.30, 0.32],
+           cylinder: {size: [0.16, 0.12], pose: [0.155, 0, 0, 0, 90, 0]}}

@@ -60,6 +60,39 @@ Kr120Link readLink(const ConfigNode &links, const std::string &name)
   return link;
 }
 
+// One link's drawing: an optional box and an optional cylinder, each with its pose in the link frame.
+void readLinkShapes(const ConfigNode &geometry, const std::string &name, int link, std::vector<Kr120Shape> &out)
+{
+  if (!geometry.has(name))
+    return;
+  const ConfigNode g = geometry.child(name);
+  const std::vector<double> colour =
+      g.getVector("colour", 3, std::vector<double>{1.0, 0.4, 0.0}, "linear RGB [r, g, b] in [0, 1]");
+  for (double c : colour)
+    if (c < 0 || c > 1)
+      g.fail("colour", "linear RGB [r, g, b] in [0, 1]");
+  for (const char *kind : {"box", "cylinder"}) {
+    if (!g.has(kind))
+      continue;
+    const ConfigNode part = g.child(kind);
+    Kr120Shape s;
+    s.link = link;
+    s.cylinder = std::string(kind) == "cylinder";
+    const std::vector<double> size = s.cylinder ? part.getVector("size", 2, std::nullopt, "[diameter, length] (m)")
+                                                : part.getVector("size", 3, std::nullopt, "[x, y, z] (m)");
+    for (double v : size)
+      if (!(v > 0))
+        part.fail("size", "positive sizes (m)");
+    s.size = s.cylinder ? std::array<double, 3>{size[0], size[0], size[1]}
+                        : std::array<double, 3>{size[0], size[1], size[2]};
+    s.lMs = poseFromKuka(part.getVector("pose", 6, std::nullopt, kPoseWhat));
+    s.colour = {colour[0], colour[1], colour[2]};
+    part.finish();
+    out.push_back(s);
+  }
+  g.finish();
+}
+
 } // namespace
 
 Kr120Params loadKr120Params(const ConfigNode &root)
@@ -115,6 +148,14 @@ Kr120Params loadKr120Params(const ConfigNode &root)
     p.home[i] = vpMath::rad(home[i]);
     if (p.home[i] < p.joints[i].qMin || p.home[i] > p.joints[i].qMax)
       root.fail("home_deg", "angles within the joint limits (A" + std::to_string(i + 1) + ")");
+  }
+  // Optional: a robot file without it simulates the same, it only draws nothing.
+  if (root.has("geometry")) {
+    const ConfigNode geometry = root.child("geometry");
+    readLinkShapes(geometry, "base", 0, p.shapes);
+    for (int i = 1; i <= 6; ++i)
+      readLinkShapes(geometry, "link_" + std::to_string(i), i, p.shapes);
+    geometry.finish();
   }
   root.finish();
   return p;

@@ -201,6 +201,16 @@ vpHomogeneousMatrix Kr120Model::wMt(const JointVector &q) const
   return frameAt(*m_impl, q, m_impl->X_6t);
 }
 
+std::array<vpHomogeneousMatrix, 6> Kr120Model::linkFrames(const JointVector &q) const
+{
+  m_impl->setJoints(m_impl->scratch, q);
+  m_impl->system.realize(m_impl->scratch, Stage::Position);
+  std::array<vpHomogeneousMatrix, 6> out;
+  for (int i = 0; i < 6; ++i)
+    out[i] = toVisp(m_impl->matter.getMobilizedBody(m_impl->bodies[i]).getBodyTransform(m_impl->scratch));
+  return out;
+}
+
 vpMatrix Kr120Model::toolJacobian(const JointVector &q) const
 {
   m_impl->setJoints(m_impl->scratch, q);

@@ -37,6 +37,9 @@ public:
   vpHomogeneousMatrix wMc(const JointVector &q) const;      //!< camera
   vpHomogeneousMatrix wMt(const JointVector &q) const;      //!< tool
 
+  //! The link frames link_1 ... link_6 in the world at q (Simbody's body frames), for drawing the arm.
+  std::array<vpHomogeneousMatrix, 6> linkFrames(const JointVector &q) const;
+
   //! Tool Jacobian from Simbody's frame Jacobian: tool twist (v, w) in the tool frame, ViSP order, = J qdot. 6x6.
   vpMatrix toolJacobian(const JointVector &q) const;
 

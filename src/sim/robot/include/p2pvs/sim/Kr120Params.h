@@ -3,6 +3,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include <visp3/core/vpHomogeneousMatrix.h>
 
@@ -56,6 +57,18 @@ struct Kr120IntegratorParams {
 };
 
 /*!
+  One primitive standing in for part of a link when the arm is drawn (the video): the CAD meshes are not used.
+  Drawing only: the dynamics take nothing from it.
+*/
+struct Kr120Shape {
+  int link = 0;                                //!< 0: the fixed base (frame wMb), 1 ... 6: link_1 ... link_6
+  bool cylinder = false;                       //!< box, or cylinder along its own z
+  std::array<double, 3> size{0.1, 0.1, 0.1};   //!< box: x, y, z; cylinder: diameter, diameter, length (m)
+  vpHomogeneousMatrix lMs;                     //!< centre and axes of the primitive in its link frame
+  std::array<double, 3> colour{1.0, 0.4, 0.0}; //!< linear RGB in [0, 1]
+};
+
+/*!
   Everything that defines the simulated KUKA KR120 R2500 pro. Kinematics follow ROS-Industrial's
   kuka_kr120_support (REFERENCE.md section 5). Speeds, accelerations and masses are those KUKA publishes for the
   sister model KR120 R2700-2: proxies, since nothing equivalent is public for the R2500 pro. The numbers live in
@@ -75,7 +88,8 @@ struct Kr120Params {
   Kr120DiffIkParams diffIk;
   Kr120IkParams ik;
   Kr120IntegratorParams integrator;
-  std::array<double, 6> home{}; //!< joint angles (rad) used as the default IK seed
+  std::array<double, 6> home{};   //!< joint angles (rad) used as the default IK seed
+  std::vector<Kr120Shape> shapes; //!< how to draw the arm (may be empty: nothing to draw)
 };
 
 } // namespace p2pvs
