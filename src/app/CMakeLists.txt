@@ -3,6 +3,7 @@
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
 
 add_library(p2pvs_app STATIC
   ConfigNode.cpp
@@ -23,9 +24,19 @@ add_library(p2pvs_app STATIC
   ServoLog.cpp
   ServoLoop.cpp
   Viewpoint.cpp
+  video/DepthPanel.cpp
+  video/FrameComposer.cpp
+  video/OutsideView.cpp
+  video/RobotDrawing.cpp
+  video/ServoVideo.cpp
+  video/TracePlot.cpp
+  video/VideoEncoder.cpp
+  video/VideoLayout.cpp
+  video/VideoRecorder.cpp
 )
 target_include_directories(p2pvs_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(p2pvs_app PUBLIC p2pvs_features p2pvs_sim yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(p2pvs_app PUBLIC p2pvs_features p2pvs_sim yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json
+                      opencv_videoio)
 target_compile_definitions(p2pvs_app PRIVATE
   P2PVS_SOURCE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
   P2PVS_INSTALLED_SCRIPTS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/p2pvs")

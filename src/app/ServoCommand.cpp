@@ -12,6 +12,7 @@
 #include "RunSetup.h"
 #include "ServoLog.h"
 #include "ServoLoop.h"
+#include "video/ServoVideo.h"
 
 namespace p2pvs
 {
@@ -23,6 +24,7 @@ struct ServoOptions {
   std::string config;
   std::string out;
   bool noPlots = false;
+  VideoCliOptions video;
 };
 
 void printSummary(const ServoSummary &s, const ServoConfig &c)
@@ -52,6 +54,7 @@ int runServoCommand(const ServoOptions &o)
   // The KR120 adds its joints to the log and its limits to the summary.
   const auto *kr120 = dynamic_cast<const Kr120Robot *>(robot.get());
   std::unique_ptr<Kr120RunMonitor> monitor = kr120 ? std::make_unique<Kr120RunMonitor>(*kr120) : nullptr;
+  std::unique_ptr<VideoRecorder> video = makeServoVideo(o.video, o.out, config, *robot);
   ServoSummary summary;
   {
     ServoLog log((std::filesystem::path(o.out) / "log.csv").string(),
@@ -64,6 +67,8 @@ int runServoCommand(const ServoOptions &o)
       } else {
         log.write(r);
       }
+      if (video)
+        video->observe(r);
     });
   } // the log is complete on disk before the plots read it
   writeSummaryJson((std::filesystem::path(o.out) / "summary.json").string(), summary, config,
@@ -77,6 +82,8 @@ int runServoCommand(const ServoOptions &o)
               << k["max_tool_tracking_error_mm"].get<double>() << " mm\n";
   }
   std::cout << "wrote " << o.out << "/log.csv, " << o.out << "/summary.json\n";
+  if (video)
+    std::cout << describe(video->finish()) << "\n";
   if (!o.noPlots && runPlotScript("plot_servo.py", o.out) != 0) {
     std::cerr << "error: the plots could not be made (scripts/plot_servo.py with /usr/bin/python3 and matplotlib)\n";
     return 3;
@@ -95,6 +102,7 @@ void addServoCommand(CLI::App &app)
       ->check(CLI::ExistingFile);
   sub->add_option("--out", opts->out, "Output folder for log.csv, summary.json and the PNG plots")->required();
   sub->add_flag("--no-plots", opts->noPlots, "Write the log and the summary only");
+  addVideoOptions(*sub, opts->video);
   sub->callback([opts]() { throw CLI::RuntimeError(runServoCommand(*opts)); });
 }
 

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "video/DepthPanel.h"
+
+#include <opencv2/imgproc.hpp>
+
+namespace p2pvs
+{
+
+namespace
+{
+const cv::Scalar kOutline(0, 0, 0);
+constexpr int kShift = 4; // sub-pixel bits for cv drawing: the overlay lands where overlay() says, not rounded twice
+constexpr double kOne = 1 << kShift;
+
+cv::Point fixedPoint(const cv::Point2d &p)
+{
+  return {cvRound(p.x * kOne), cvRound(p.y * kOne)};
+}
+
+void outlinedLine(cv::Mat &img, const cv::Point2d &a, const cv::Point2d &b, const cv::Scalar &c)
+{
+  cv::line(img, fixedPoint(a), fixedPoint(b), kOutline, 4, cv::LINE_AA, kShift);
+  cv::line(img, fixedPoint(a), fixedPoint(b), c, 2, cv::LINE_AA, kShift);
+}
+
+void outlinedCross(cv::Mat &img, const cv::Point2d &p, const cv::Scalar &c)
+{
+  const double r = 7;
+  for (int pass = 0; pass < 2; ++pass) {
+    const cv::Scalar &col = pass == 0 ? kOutline : c;
+    const int th = pass == 0 ? 4 : 2;
+    // Not anti-aliased: the centre pixel is exactly the overlay colour.
+    cv::line(img, fixedPoint(p - cv::Point2d(r, 0)), fixedPoint(p + cv::Point2d(r, 0)), col, th, cv::LINE_8, kShift);
+    cv::line(img, fixedPoint(p - cv::Point2d(0, r)), fixedPoint(p + cv::Point2d(0, r)), col, th, cv::LINE_8, kShift);
+  }
+}
+} // namespace
+
+cv::Mat depthMetres(const IdealFrame &frame)
+{
+  cv::Mat m(static_cast<int>(frame.height), static_cast<int>(frame.width), CV_32FC1);
+  std::copy(frame.depth.begin(), frame.depth.end(), m.ptr<float>());
+  return m;
+}
+
+cv::Mat depthMetres(const DepthImage &image)
+{
+  cv::Mat mm(static_cast<int>(image.height), static_cast<int>(image.width), CV_16UC1,
+             const_cast<std::uint16_t *>(image.mm.data()));
+  cv::Mat m;
+  mm.convertTo(m, CV_32FC1, 0.001);
+  return m;
+}
+
+cv::Mat colourMapDepth(const cv::Mat &depthM, double near, double far, const cv::Size &size)
+{
+  cv::Mat d = depthM;
+  if (d.size() != size)
+    cv::resize(depthM, d, size, 0, 0, cv::INTER_NEAREST); // nearest: no invented depths at the hole's rim
+  cv::Mat grey;
+  d.convertTo(grey, CV_8UC1, 255.0 / (far - near), -255.0 * near / (far - near));
+  cv::Mat out;
+  cv::applyColorMap(grey, out, cv::COLORMAP_TURBO);
+  out.setTo(cv::Scalar(0, 0, 0), d <= 0.0f);
+  return out;
+}
+
+cv::Point2d overlayPixel(const vpImagePoint &ip, double scale)
+{
+  // ViSP's pixel (u, v) is the pixel's centre, as OpenCV's integer coordinates are: scaling maps centres to centres.
+  return {(ip.get_u() + 0.5) * scale - 0.5, (ip.get_v() + 0.5) * scale - 0.5};
+}
+
+void drawFeatureOverlay(cv::Mat &panel, const vpFeaturePointToPlane::Overlay &overlay, double scale)
+{
+  for (const auto &l : overlay.desiredAxis)
+    outlinedLine(panel, overlayPixel(l.first, scale), overlayPixel(l.second, scale), kDesiredOverlay);
+  for (const auto &l : overlay.axis)
+    outlinedLine(panel, overlayPixel(l.first, scale), overlayPixel(l.second, scale), kMeasuredOverlay);
+  for (const auto &p : overlay.points)
+    outlinedCross(panel, overlayPixel(p, scale), kMeasuredOverlay);
+}
+
+} // namespace p2pvs

@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "video/FrameComposer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <opencv2/imgproc.hpp>
+#include <visp3/core/vpMath.h>
+
+#include "video/DepthPanel.h"
+
+namespace p2pvs
+{
+
+namespace
+{
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+const cv::Scalar kText(30, 30, 30);
+const cv::Scalar kRed(40, 40, 220);
+const cv::Scalar kGreen(40, 150, 40);
+const cv::Scalar kHoleMarker(0, 200, 255); // amber, distinct from the wall and the orange arm
+
+double msSince(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double norm3(const vpColVector &v, unsigned int first)
+{
+  return v.size() >= first + 3 ? std::hypot(v[first], v[first + 1], v[first + 2]) : 0.0;
+}
+
+double maxAbs(const vpColVector &v)
+{
+  double m = 0;
+  for (unsigned int i = 0; i < v.size(); ++i)
+    m = std::max(m, std::abs(v[i]));
+  return m;
+}
+
+// The same camera with its pixel grid scaled by s (pixel centres map to pixel centres).
+CameraModel scaledCamera(const CameraModel &c, double s)
+{
+  CameraModel out;
+  out.width = static_cast<unsigned int>(std::lround(c.width * s));
+  out.height = static_cast<unsigned int>(std::lround(c.height * s));
+  const vpCameraParameters &K = c.intrinsics;
+  out.intrinsics.initPersProjWithoutDistortion(K.get_px() * s, K.get_py() * s, (K.get_u0() + 0.5) * s - 0.5,
+                                               (K.get_v0() + 0.5) * s - 0.5);
+  return out;
+}
+
+void text(cv::Mat &img, const std::string &s, cv::Point at, double scale, const cv::Scalar &c, int thick = 1)
+{
+  cv::putText(img, s, at, kFont, scale, c, thick, cv::LINE_AA);
+}
+
+// A caption on a dark band across the top of a panel, readable over any picture.
+void caption(cv::Mat &panel, const std::string &s, double scale)
+{
+  int base = 0;
+  const cv::Size ts = cv::getTextSize(s, kFont, scale, 1, &base);
+  cv::Mat band = panel(cv::Rect(0, 0, panel.cols, std::min(panel.rows, ts.height + 8)));
+  band *= 0.45;
+  text(panel, s, {5, ts.height + 3}, scale, cv::Scalar(255, 255, 255));
+}
+
+std::string fmt(const char *f, double a, double b = 0, double c = 0)
+{
+  char buf[160];
+  std::snprintf(buf, sizeof buf, f, a, b, c);
+  return buf;
+}
+} // namespace
+
+FrameComposer::FrameComposer(const cv::Size &frameSize, const ServoConfig &config, const Scene &scene,
+                             const vpHomogeneousMatrix &wMv, const CameraModel &depthCamera, std::string title)
+    : m_config(config), m_title(std::move(title)), m_scene(scene),
+      m_layout(makeVideoLayout(frameSize, cv::Size(int(depthCamera.width), int(depthCamera.height)))),
+      m_frame(frameSize, CV_8UC3, cv::Scalar(255, 255, 255)), m_errors("distance errors e", "mm",
+                                                                       {{"e11", {200, 90, 30}},
+                                                                        {"e12", {40, 140, 250}},
+                                                                        {"e21", {60, 170, 60}},
+                                                                        {"e22", {40, 40, 210}},
+                                                                        {"e13", {170, 80, 150}}},
+                                                                       config.duration, true),
+      m_speed("tool speed |v|", "mm/s", {{"cmd", {200, 90, 30}}, {"meas", {40, 140, 250}}}, config.duration, false),
+      m_turn("tool turn rate |w|", "deg/s", {{"cmd", {200, 90, 30}}, {"meas", {40, 140, 250}}}, config.duration, false)
+{
+  const cv::Rect &o = m_layout.outside;
+  m_outside = std::make_unique<OutsideView>(
+      scene, pinholeCamera(static_cast<unsigned int>(o.width), static_cast<unsigned int>(o.height), kOutsideFov), wMv);
+  m_panelCamera = scaledCamera(depthCamera, double(m_layout.camera.width) / depthCamera.width);
+  m_panelCamera.width = static_cast<unsigned int>(m_layout.camera.width);
+  m_panelCamera.height = static_cast<unsigned int>(m_layout.camera.height);
+  m_feature.setAxisLength(config.axisLength);
+  m_feature.setPlanesFromDesiredPose(config.desiredCMh);
+  // One colour scale for the whole video: from the sensor's near limit to past the farther of start and goal.
+  const double zStart = config.initialCMh[2][3], zGoal = config.desiredCMh[2][3];
+  m_depthNear = 0.2;
+  m_depthFar = std::max(1.0, 1.6 * std::max(zStart, zGoal));
+  m_speed.addLimit(1000 * config.vMax, "v_max", kRed);
+  m_turn.addLimit(vpMath::deg(config.wMax), "w_max", kRed);
+  m_wPhole = config.wMh.getTranslationVector();
+}
+
+FrameComposer::~FrameComposer() = default;
+
+const cv::Mat &FrameComposer::compose(const VideoFrameInput &in)
+{
+  const CycleRecord &r = *in.record;
+  auto t0 = std::chrono::steady_clock::now();
+  cv::Mat outside = m_outside->render(in.robot);
+  outside.copyTo(m_frame(m_layout.outside));
+  m_times.outside += msSince(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  drawCamera(in);
+  m_times.camera += msSince(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  cv::Mat ov = m_frame(m_layout.outside);
+  const double fs = std::clamp(m_layout.outside.height / 900.0, 0.35, 0.6);
+  cv::Point2d hole;
+  if (m_outside->project(m_wPhole, hole)) {
+    const cv::Point c(cvRound(hole.x), cvRound(hole.y));
+    cv::circle(ov, c, std::max(6, ov.rows / 45), kHoleMarker, 2, cv::LINE_AA);
+    text(ov, "hole", c + cv::Point(std::max(8, ov.rows / 40), -6), fs, kHoleMarker, 1);
+  }
+  caption(ov, "outside view: " + m_title, fs);
+
+  m_errors.add(r.t, {1000 * r.e[0], 1000 * r.e[1], 1000 * r.e[2], 1000 * r.e[3], 1000 * r.e[4]});
+  m_speed.add(r.t, {1000 * norm3(r.toolTwist, 0), 1000 * norm3(r.measuredTwist, 0)});
+  m_turn.add(r.t, {vpMath::deg(norm3(r.toolTwist, 3)), vpMath::deg(norm3(r.measuredTwist, 3))});
+  cv::Mat e = m_frame(m_layout.errors), v = m_frame(m_layout.speed), w = m_frame(m_layout.turn);
+  m_errors.draw(e);
+  m_speed.draw(v);
+  m_turn.draw(w);
+  drawStatus(r);
+  // Thin separators between the panels.
+  for (const cv::Rect &p : {m_layout.outside, m_layout.camera, m_layout.status, m_layout.errors, m_layout.speed})
+    cv::rectangle(m_frame, p, cv::Scalar(120, 120, 120), 1);
+  m_times.drawing += msSince(t0);
+  ++m_times.frames;
+  return m_frame;
+}
+
+void FrameComposer::drawCamera(const VideoFrameInput &in)
+{
+  const CycleRecord &r = *in.record;
+  cv::Mat panel = m_frame(m_layout.camera);
+  const CameraModel *cam = nullptr;
+  cv::Mat depth;
+  if (in.depth && in.depthCamera) {
+    depth = depthMetres(*in.depth);
+    cam = in.depthCamera;
+  } else {
+    // camera: ideal has no image: render what the camera would see, at the panel's size (no sensor effects).
+    if (!m_cameraRenderer)
+      m_cameraRenderer = std::make_unique<OsmesaRenderer>(m_scene, m_panelCamera);
+    m_cameraRenderer->render(in.wMc, m_cameraFrame, false);
+    depth = depthMetres(m_cameraFrame);
+    cam = &m_panelCamera;
+  }
+  colourMapDepth(depth, m_depthNear, m_depthFar, panel.size()).copyTo(panel);
+  m_lastScale = double(panel.cols) / cam->width;
+  m_lastOverlay = {};
+  if (r.detected) {
+    m_feature.buildFrom(r.cMhMeasured);
+    m_lastOverlay = m_feature.overlay(cam->intrinsics);
+    drawFeatureOverlay(panel, m_lastOverlay, m_lastScale);
+  }
+  const double fs = std::clamp(panel.rows / 700.0, 0.32, 0.55);
+  caption(panel,
+          fmt("camera depth, %.1f (blue) to %.1f m (red); hole: white, desired axis: magenta", m_depthNear, m_depthFar),
+          fs);
+  if (!r.detected)
+    text(panel, r.lost ? "HOLE LOST" : "no measurement", {8, panel.rows - 10}, 1.6 * fs, kRed, 2);
+}
+
+void FrameComposer::drawStatus(const CycleRecord &r)
+{
+  cv::Mat s = m_frame(m_layout.status);
+  s.setTo(cv::Scalar(255, 255, 255));
+  const double fs = std::clamp(s.rows / 260.0, 0.3, 0.55);
+  int base = 0;
+  const int line = cv::getTextSize("Ag", kFont, fs, 1, &base).height + base + 3;
+  int y = line;
+  const double eMax = maxAbs(r.eTrue);
+  std::string state;
+  cv::Scalar stateColour = kText;
+  if (!r.servoActive) {
+    state = fmt("waiting: the servo starts at %.1f s", m_config.startDelay);
+  } else if (r.lost) {
+    state = "hole lost: decelerating / at rest";
+    stateColour = kRed;
+  } else if (!r.detected) {
+    state = "no measurement";
+    stateColour = kRed;
+  } else if (eMax < m_config.tolerance) {
+    state = fmt("converged: max|e| < %.2f mm", 1000 * m_config.tolerance);
+    stateColour = kGreen;
+  } else {
+    state = "servoing";
+  }
+  text(s, fmt("t = %6.2f s (simulated)", r.t), {6, y}, 1.3 * fs, kText, 2);
+  y += static_cast<int>(line * 1.35);
+  text(s, "status: " + state, {6, y}, fs, stateColour, 1);
+  y += line;
+  text(s, fmt("max|e| %.2f mm (measured), %.2f mm (true)", 1000 * maxAbs(r.e), 1000 * eMax), {6, y}, fs, kText);
+  y += line;
+  text(s,
+       fmt("|v| %.1f of %.0f mm/s, |w| %.2f deg/s", 1000 * norm3(r.toolTwist, 0), 1000 * m_config.vMax,
+           vpMath::deg(norm3(r.toolTwist, 3))),
+       {6, y}, fs, kText);
+  y += line;
+  std::string meas = r.detected ? "hole measured" : "no hole measured";
+  if (r.measurementAge >= 0)
+    meas += fmt(", age %.0f ms", 1000 * r.measurementAge);
+  if (r.outlier)
+    meas += ", OUTLIER rejected";
+  text(s, meas + "; robot " + m_config.robot + ", camera " + m_config.camera, {6, y}, fs, kText);
+  y += line;
+  if (!r.robotMessage.empty() && y < s.rows)
+    text(s, "robot: " + r.robotMessage, {6, y}, fs, kRed);
+}
+
+} // namespace p2pvs

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include <p2pvs/features/vpFeaturePointToPlane.h>
+#include <p2pvs/sim/D435.h>
+#include <p2pvs/sim/OsmesaRenderer.h>
+
+#include "ServoConfig.h"
+#include "ServoLoop.h"
+#include "video/OutsideView.h"
+#include "video/TracePlot.h"
+#include "video/VideoLayout.h"
+
+namespace p2pvs
+{
+
+//! What one video frame shows, taken at one control cycle.
+struct VideoFrameInput {
+  const CycleRecord *record = nullptr;
+  std::vector<Primitive> robot;             //!< the arm and its payload, world poses
+  vpHomogeneousMatrix wMc;                  //!< true camera pose, for rendering the depth when the loop has no frame
+  const DepthImage *depth = nullptr;        //!< the loop's own D435 frame, if it has one (then it is shown as is)
+  const CameraModel *depthCamera = nullptr; //!< the camera of that frame
+};
+
+//! Milliseconds spent per stage, summed over the frames composed.
+struct ComposeTimes {
+  double outside = 0, camera = 0, drawing = 0;
+  unsigned int frames = 0;
+};
+
+/*!
+  Composes the video frames (VideoLayout): the outside view of robot, wall and hole; the camera's depth,
+  colour-mapped, with vpFeaturePointToPlane::overlay() of the measured pose drawn on it; the five distance errors
+  and the speed norms as live plots; the time and the run's status. Renders offscreen with its own renderers, so it
+  never disturbs the loop's camera.
+*/
+class FrameComposer
+{
+public:
+  /*!
+    scene: what the outside view shows; wMv: its fixed viewpoint; depthCamera: the camera whose depth is shown (the
+    ideal mode renders it at the panel's size).
+  */
+  FrameComposer(const cv::Size &frameSize, const ServoConfig &config, const Scene &scene,
+                const vpHomogeneousMatrix &wMv, const CameraModel &depthCamera, std::string title);
+  ~FrameComposer();
+
+  //! The frame for this input (BGR, frameSize); the reference stays valid until the next call.
+  const cv::Mat &compose(const VideoFrameInput &in);
+
+  const VideoLayout &layout() const { return m_layout; }
+  //! The camera of the depth panel when the composer renders it itself (panel-sized intrinsics).
+  const CameraModel &panelCamera() const { return m_panelCamera; }
+  //! What the last frame's overlay was, in the depth image's own pixels, and the scale to the panel's.
+  const vpFeaturePointToPlane::Overlay &lastOverlay() const { return m_lastOverlay; }
+  double lastOverlayScale() const { return m_lastScale; }
+  const ComposeTimes &times() const { return m_times; }
+
+private:
+  void drawCamera(const VideoFrameInput &in);
+  void drawStatus(const CycleRecord &r);
+
+  const ServoConfig &m_config;
+  std::string m_title;
+  Scene m_scene;
+  VideoLayout m_layout;
+  cv::Mat m_frame;
+  std::unique_ptr<OutsideView> m_outside;
+  CameraModel m_panelCamera;
+  std::unique_ptr<OsmesaRenderer> m_cameraRenderer; //!< made on first use: not needed when the loop has frames
+  IdealFrame m_cameraFrame;
+  vpFeaturePointToPlane m_feature;
+  vpFeaturePointToPlane::Overlay m_lastOverlay;
+  double m_lastScale = 1;
+  double m_depthNear, m_depthFar;
+  TracePlot m_errors, m_speed, m_turn;
+  vpTranslationVector m_wPhole;
+  ComposeTimes m_times;
+};
+
+} // namespace p2pvs

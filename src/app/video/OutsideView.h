@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+#include <visp3/core/vpColVector.h>
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+#include <p2pvs/sim/OsmesaRenderer.h>
+
+namespace p2pvs
+{
+
+//! Camera pose wMv at eye, looking at target, image up along `up` (ViSP convention: z forward, y down).
+vpHomogeneousMatrix lookAt(const vpColVector &eye, const vpColVector &target, const vpColVector &up);
+
+/*!
+  A fixed viewpoint that shows every point: from beside and above the line from the robot to the wall (direction
+  `towardWall`), looking at the middle of the points' bounding box, backed off just enough that each point projects
+  inside `fill` (0..1) of the image. Taken from the scene's own geometry, so no pose is typed per run.
+*/
+vpHomogeneousMatrix fitOutsideView(const std::vector<vpTranslationVector> &points, const vpColVector &up,
+                                   const vpColVector &towardWall, const CameraModel &camera, double fill = 0.85);
+
+//! Horizontal field of view of the outside view (rad): 50 degrees, a normal lens, little distortion of the arm.
+constexpr double kOutsideFov = 0.8726646259971648;
+
+//! A pinhole camera of the given size and horizontal field of view (rad), principal point at the centre.
+CameraModel pinholeCamera(unsigned int width, unsigned int height, double hfov);
+
+//! The outside view: its own renderer of the scene, the robot drawn as extras each frame.
+class OutsideView
+{
+public:
+  OutsideView(const Scene &scene, const CameraModel &camera, const vpHomogeneousMatrix &wMv);
+
+  //! BGR picture from the fixed viewpoint with these extras (the robot).
+  cv::Mat render(const std::vector<Primitive> &extras);
+  //! Where a world point lands in the picture (false when behind the viewpoint).
+  bool project(const vpTranslationVector &wP, cv::Point2d &uv) const;
+
+  const vpHomogeneousMatrix &wMv() const { return m_wMv; }
+  const CameraModel &camera() const { return m_renderer.camera(); }
+
+private:
+  OsmesaRenderer m_renderer;
+  vpHomogeneousMatrix m_wMv;
+  IdealFrame m_frame;
+};
+
+} // namespace p2pvs

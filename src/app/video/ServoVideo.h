@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include <p2pvs/sim/Robot.h>
+
+#include "ServoConfig.h"
+#include "video/VideoRecorder.h"
+
+namespace p2pvs
+{
+
+//! `p2pvs servo`'s video options, as typed.
+struct VideoCliOptions {
+  std::string file; //!< empty: no video
+  std::string size = "1280x720";
+};
+
+void addVideoOptions(CLI::App &servo, VideoCliOptions &o);
+
+//! Parses "WIDTHxHEIGHT"; throws std::invalid_argument naming what is wrong.
+cv::Size parseVideoSize(const std::string &text);
+
+/*!
+  The run's recorder, or nullptr without --video. A relative file goes into the output folder. The scene is
+  videoScene()'s and the depth panel shows the D435's 848x480 view (camera: ideal has no camera of its own).
+*/
+std::unique_ptr<VideoRecorder> makeServoVideo(const VideoCliOptions &o, const std::string &outDir,
+                                              const ServoConfig &config, const Robot &robot);
+
+} // namespace p2pvs

@@ -1,0 +1,150 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "video/TracePlot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <opencv2/imgproc.hpp>
+
+namespace p2pvs
+{
+
+namespace
+{
+const cv::Scalar kBackground(250, 250, 250);
+const cv::Scalar kAxis(60, 60, 60);
+const cv::Scalar kGrid(225, 225, 225);
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+
+std::string number(double v)
+{
+  char buf[32];
+  const double a = std::abs(v);
+  if (a >= 100 || a == 0)
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+  else if (a >= 1)
+    std::snprintf(buf, sizeof buf, "%.1f", v);
+  else
+    std::snprintf(buf, sizeof buf, "%.2g", v);
+  return buf;
+}
+
+void dashedLine(cv::Mat &img, cv::Point a, cv::Point b, const cv::Scalar &c)
+{
+  const double len = std::hypot(b.x - a.x, b.y - a.y);
+  for (double s = 0; s < len; s += 10) {
+    const double e = std::min(s + 6, len);
+    cv::line(img, a + (b - a) * (s / len), a + (b - a) * (e / len), c, 1, cv::LINE_AA);
+  }
+}
+} // namespace
+
+double niceStep(double span, int count)
+{
+  if (!(span > 0))
+    return 1;
+  const double raw = span / std::max(count, 1);
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * p >= raw)
+      return m * p;
+  return 10 * p;
+}
+
+TracePlot::TracePlot(std::string title, std::string unit, std::vector<Series> series, double tSpan, bool symmetric)
+    : m_title(std::move(title)), m_unit(std::move(unit)), m_series(std::move(series)), m_tSpan(tSpan),
+      m_symmetric(symmetric), m_values(m_series.size())
+{
+}
+
+void TracePlot::addLimit(double value, const std::string &label, const cv::Scalar &colour)
+{
+  m_limits.push_back({value, label, colour});
+  m_yMax = std::max(m_yMax, std::abs(value) * 1.15);
+}
+
+void TracePlot::add(double t, const std::vector<double> &values)
+{
+  m_t.push_back(t);
+  for (size_t i = 0; i < m_series.size(); ++i) {
+    const double v = i < values.size() && std::isfinite(values[i]) ? values[i] : 0.0;
+    m_values[i].push_back(v);
+    m_yMax = std::max(m_yMax, std::abs(v) * 1.05);
+  }
+}
+
+void TracePlot::draw(cv::Mat &region) const
+{
+  region.setTo(kBackground);
+  const double fs = std::clamp(region.rows / 420.0, 0.3, 0.55); // font scale follows the frame size
+  const int th = region.rows > 300 ? 2 : 1;
+  const int left = static_cast<int>(58 * fs / 0.45), right = 8, top = static_cast<int>(24 * fs / 0.45),
+            bottom = static_cast<int>(30 * fs / 0.45);
+  const cv::Rect area(left, top, std::max(region.cols - left - right, 10), std::max(region.rows - top - bottom, 10));
+  const double yMax = m_yMax > 0 ? m_yMax : 1.0;
+  const double yMin = m_symmetric ? -yMax : 0.0;
+  const double tSpan = m_tSpan > 0 ? m_tSpan : 1.0;
+  auto px = [&](double t, double v) {
+    const double x = area.x + area.width * std::clamp(t / tSpan, 0.0, 1.0);
+    const double y = area.y + area.height * (1.0 - (v - yMin) / (yMax - yMin));
+    return cv::Point(cvRound(x), cvRound(y));
+  };
+
+  // Grid and ticks.
+  const double yStep = niceStep(yMax - yMin, 4);
+  for (double v = std::ceil(yMin / yStep) * yStep; v <= yMax + 1e-12; v += yStep) {
+    const cv::Point p = px(0, v);
+    cv::line(region, p, {area.x + area.width, p.y}, kGrid, 1);
+    const std::string s = number(std::abs(v) < 1e-12 ? 0.0 : v);
+    int base = 0;
+    const cv::Size ts = cv::getTextSize(s, kFont, fs, 1, &base);
+    cv::putText(region, s, {area.x - ts.width - 4, p.y + ts.height / 2}, kFont, fs, kAxis, 1, cv::LINE_AA);
+  }
+  const double tStep = niceStep(tSpan, 8);
+  for (double t = 0; t <= tSpan + 1e-9; t += tStep) {
+    const cv::Point p = px(t, yMin);
+    cv::line(region, {p.x, area.y}, p, kGrid, 1);
+    const std::string s = number(t);
+    int base = 0;
+    const cv::Size ts = cv::getTextSize(s, kFont, fs, 1, &base);
+    cv::putText(region, s, {p.x - ts.width / 2, p.y + ts.height + 5}, kFont, fs, kAxis, 1, cv::LINE_AA);
+  }
+  cv::rectangle(region, area, kAxis, 1);
+  if (m_symmetric)
+    cv::line(region, px(0, 0), px(tSpan, 0), kAxis, 1);
+  int base = 0;
+  const cv::Size xl = cv::getTextSize("t (s)", kFont, fs, 1, &base);
+  cv::putText(region, "t (s)", {area.x + area.width - xl.width, region.rows - 3}, kFont, fs, kAxis, 1, cv::LINE_AA);
+  cv::putText(region, m_title + " (" + m_unit + ")", {4, top - 8}, kFont, fs * 1.1, kAxis, 1, cv::LINE_AA);
+
+  // Limit lines, then the traces over them.
+  for (const Limit &l : m_limits) {
+    for (double sgn : m_symmetric ? std::vector<double>{1, -1} : std::vector<double>{1}) {
+      const cv::Point a = px(0, sgn * l.value), b = px(tSpan, sgn * l.value);
+      dashedLine(region, a, b, l.colour);
+      if (sgn > 0)
+        cv::putText(region, l.label, {b.x - cv::getTextSize(l.label, kFont, fs, 1, &base).width - 3, a.y - 4}, kFont,
+                    fs, l.colour, 1, cv::LINE_AA);
+    }
+  }
+  cv::Mat inside = region(area);
+  for (size_t i = 0; i < m_series.size(); ++i) {
+    std::vector<cv::Point> pts;
+    pts.reserve(m_t.size());
+    for (size_t k = 0; k < m_t.size(); ++k)
+      pts.push_back(px(m_t[k], m_values[i][k]) - cv::Point(area.x, area.y));
+    if (pts.size() >= 2)
+      cv::polylines(inside, pts, false, m_series[i].colour, th, cv::LINE_AA);
+  }
+  // Legend along the top, with each series' current value.
+  int x = area.x + 6;
+  for (size_t i = 0; i < m_series.size(); ++i) {
+    const std::string s = m_series[i].name + (m_t.empty() ? "" : " " + number(m_values[i].back()));
+    cv::line(region, {x, area.y + 12}, {x + 14, area.y + 12}, m_series[i].colour, 2 * th);
+    cv::putText(region, s, {x + 18, area.y + 12 + 4}, kFont, fs, kAxis, 1, cv::LINE_AA);
+    x += 22 + cv::getTextSize(s, kFont, fs, 1, &base).width + 8;
+  }
+}
+
+} // namespace p2pvs

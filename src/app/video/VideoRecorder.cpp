@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "video/VideoRecorder.h"
+
+#include <cstdio>
+
+#include <p2pvs/sim/Kr120Robot.h>
+
+#include "SceneConfig.h"
+#include "video/RobotDrawing.h"
+
+namespace p2pvs
+{
+
+namespace
+{
+std::string runTitle(const ServoConfig &c)
+{
+  return "robot " + c.robot + ", camera " + c.camera;
+}
+} // namespace
+
+Scene videoScene(const ServoConfig &config, const Robot &robot)
+{
+  std::string yaml = "{}";
+  if (const auto *kr = dynamic_cast<const Kr120Robot *>(&robot)) {
+    // loadScene puts the floor below_hole metres down the wall's y (down) from the hole: there, the base's height.
+    const vpTranslationVector d = kr->params().wMb.getTranslationVector() - config.wMh.getTranslationVector();
+    const vpRotationMatrix R = config.wMh.getRotationMatrix();
+    const double below = d[0] * R[0][1] + d[1] * R[1][1] + d[2] * R[2][1];
+    if (below > 0)
+      yaml = "{floor: {below_hole: " + std::to_string(below) + "}}";
+  }
+  return loadScene(ConfigNode::loadString(yaml, "(video scene)"), config.wMh);
+}
+
+vpHomogeneousMatrix videoViewpoint(const ServoConfig &config, const Robot &robot, const Scene &scene,
+                                   const CameraModel &camera)
+{
+  std::vector<vpTranslationVector> pts;
+  const Wall &w = scene.wall;
+  for (int i = 0; i < 8; ++i)
+    pts.push_back((w.wMs * vpHomogeneousMatrix(0.5 * w.width * ((i & 1) ? 1 : -1), 0.5 * w.height * ((i & 2) ? 1 : -1),
+                                               (i & 4) ? w.thickness : 0.0, 0, 0, 0))
+                      .getTranslationVector());
+  const std::vector<Primitive> now = robotPrimitives(robot, config.cMt);
+  const std::vector<vpTranslationVector> c = corners(now);
+  pts.insert(pts.end(), c.begin(), c.end());
+  // The tool at the goal, so that the approach stays in the picture.
+  const vpHomogeneousMatrix wMcGoal = config.wMh * config.desiredCMh.inverse();
+  const vpHomogeneousMatrix wMtGoal = wMcGoal * config.cMt;
+  vpTranslationVector from = robot.wMt().getTranslationVector();
+  std::vector<Primitive> goal;
+  if (const auto *kr = dynamic_cast<const Kr120Robot *>(&robot)) {
+    const vpHomogeneousMatrix wMfGoal = wMtGoal * kr->model().fMt().inverse();
+    goal = toolPrimitives(wMcGoal, wMtGoal, &wMfGoal);
+    from = kr->params().wMb.getTranslationVector();
+  } else {
+    goal = toolPrimitives(wMcGoal, wMtGoal);
+  }
+  const std::vector<vpTranslationVector> g = corners(goal);
+  pts.insert(pts.end(), g.begin(), g.end());
+  const vpColVector up({scene.floor.wMf[0][2], scene.floor.wMf[1][2], scene.floor.wMf[2][2]});
+  const vpTranslationVector towards = config.wMh.getTranslationVector() - from;
+  return fitOutsideView(pts, up, vpColVector(towards), camera);
+}
+
+VideoRecorder::VideoRecorder(const VideoSettings &settings, const ServoConfig &config, const Robot &robot,
+                             const Scene &scene, const CameraModel &depthCamera)
+    : m_settings(settings), m_config(config), m_robot(robot), m_schedule(settings.fps)
+{
+  const VideoLayout layout = makeVideoLayout(settings.size, cv::Size(int(depthCamera.width), int(depthCamera.height)));
+  const CameraModel outside = pinholeCamera(static_cast<unsigned int>(layout.outside.width),
+                                            static_cast<unsigned int>(layout.outside.height), kOutsideFov);
+  const vpHomogeneousMatrix wMv = videoViewpoint(config, robot, scene, outside);
+  m_composer = std::make_unique<FrameComposer>(settings.size, config, scene, wMv, depthCamera, runTitle(config));
+  m_encoder = std::make_unique<VideoEncoder>(settings.path, settings.size, settings.fps);
+}
+
+void VideoRecorder::observe(const CycleRecord &r, const DepthImage *depth, const CameraModel *depthCamera)
+{
+  const long due = m_schedule.lastDue(r.t);
+  if (due >= m_nextSample) {
+    VideoFrameInput in;
+    in.record = &r;
+    in.robot = robotPrimitives(m_robot, m_config.cMt);
+    in.wMc = m_config.wMh * r.cMhTrue.inverse(); // the camera at the record's instant
+    in.depth = depth;
+    in.depthCamera = depthCamera;
+    const cv::Mat &frame = m_composer->compose(in);
+    // A cycle longer than a frame period stands for every frame it spans.
+    for (; m_nextSample <= due; ++m_nextSample)
+      m_pending.push_back(frame.clone());
+  }
+  for (const long writable = m_schedule.lastWritable(r.t); m_nextWrite <= writable && !m_pending.empty();
+       ++m_nextWrite) {
+    m_encoder->write(m_pending.front());
+    m_pending.pop_front();
+  }
+}
+
+VideoStats VideoRecorder::finish()
+{
+  m_pending.clear();
+  m_encoder->close();
+  VideoStats s;
+  s.path = m_settings.path;
+  s.codec = m_encoder->codec();
+  s.frames = m_encoder->frames();
+  s.duration = s.frames / m_settings.fps;
+  const ComposeTimes &t = m_composer->times();
+  const double n = t.frames > 0 ? t.frames : 1;
+  s.outsideMs = t.outside / n;
+  s.cameraMs = t.camera / n;
+  s.composeMs = (t.outside + t.camera + t.drawing) / n;
+  s.encodeMs = s.frames > 0 ? m_encoder->encodeMs() / s.frames : 0;
+  return s;
+}
+
+std::string describe(const VideoStats &s)
+{
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "wrote %s: %u frames, %.3f s, %s; per frame: compose %.1f ms (outside view %.1f, depth panel %.1f), "
+                "encode %.1f ms",
+                s.path.c_str(), s.frames, s.duration, s.codec.c_str(), s.composeMs, s.outsideMs, s.cameraMs,
+                s.encodeMs);
+  return buf;
+}
+
+} // namespace p2pvs

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <deque>
+#include <memory>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include <p2pvs/sim/D435.h>
+#include <p2pvs/sim/Robot.h>
+#include <p2pvs/sim/Scene.h>
+
+#include "ServoConfig.h"
+#include "ServoLoop.h"
+#include "video/FrameComposer.h"
+#include "video/FrameSchedule.h"
+#include "video/VideoEncoder.h"
+
+namespace p2pvs
+{
+
+struct VideoSettings {
+  std::string path;         //!< .mp4
+  cv::Size size{1280, 720}; //!< frame size (even)
+  double fps = 30;          //!< frames per second of simulated time
+};
+
+//! What a recording cost and gave.
+struct VideoStats {
+  std::string path, codec;
+  unsigned int frames = 0;
+  double duration = 0;  //!< s of video (frames / fps)
+  double composeMs = 0; //!< per frame: both renders and the drawing
+  double outsideMs = 0; //!< per frame: the outside view's render
+  double cameraMs = 0;  //!< per frame: the depth panel (render when camera: ideal, colour map, overlay)
+  double encodeMs = 0;  //!< per frame: VideoWriter::write (H.264 encoding), with the final flush
+};
+
+/*!
+  The servo run's video, fed once per control cycle from ServoLoop's onCycle: samples a frame every 1/fps of
+  simulated time (FrameSchedule), composes it (FrameComposer) from the cycle's record and the robot's current state,
+  and encodes it (VideoEncoder).
+*/
+class VideoRecorder
+{
+public:
+  /*!
+    robot: read at every sampled cycle (its links and tool); it must outlive the recorder. depthCamera: the camera
+    whose depth the panel shows (with camera: ideal, the D435 of REFERENCE.md section 6, rendered by the recorder).
+  */
+  VideoRecorder(const VideoSettings &settings, const ServoConfig &config, const Robot &robot, const Scene &scene,
+                const CameraModel &depthCamera);
+
+  //! One control cycle; depth: the loop's own camera frame of this cycle, if it has one.
+  void observe(const CycleRecord &record, const DepthImage *depth = nullptr, const CameraModel *depthCamera = nullptr);
+  //! Closes the file (frames still waiting past the run's end are dropped, see FrameSchedule) and reports.
+  VideoStats finish();
+
+  const FrameComposer &composer() const { return *m_composer; }
+
+private:
+  VideoSettings m_settings;
+  const ServoConfig &m_config;
+  const Robot &m_robot;
+  std::unique_ptr<FrameComposer> m_composer;
+  std::unique_ptr<VideoEncoder> m_encoder;
+  FrameSchedule m_schedule;
+  long m_nextSample = 0, m_nextWrite = 0;
+  std::deque<cv::Mat> m_pending;
+};
+
+/*!
+  The scene of the video when the config has none of its own: loadScene's default wall around wMh; with a KR120
+  the floor is moved to the robot's base, so the arm stands on it.
+*/
+Scene videoScene(const ServoConfig &config, const Robot &robot);
+
+//! The outside view's fixed viewpoint for this run: the wall, the robot at the start and the tool at the goal fit.
+vpHomogeneousMatrix videoViewpoint(const ServoConfig &config, const Robot &robot, const Scene &scene,
+                                   const CameraModel &camera);
+
+//! "wrote FILE: N frames, T s, h264; per frame: compose X ms (...), encode Y ms".
+std::string describe(const VideoStats &s);
+
+} // namespace p2pvs

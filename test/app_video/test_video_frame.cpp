@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The video's pieces without encoding: the overlay lands where vpFeaturePointToPlane::overlay says, the robot's
+// primitives sit on its link frames, the outside view holds what it must.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <p2pvs/sim/KinematicRobot.h>
+#include <p2pvs/sim/Kr120Robot.h>
+
+#include "Kr120Config.h"
+#include "ServoConfig.h"
+#include "ServoLoop.h"
+#include "video/DepthPanel.h"
+#include "video/FrameComposer.h"
+#include "video/OutsideView.h"
+#include "video/RobotDrawing.h"
+#include "video/VideoRecorder.h"
+
+using namespace p2pvs;
+
+namespace
+{
+
+cv::Vec3b pixel(const cv::Mat &m, const cv::Point2d &p)
+{
+  return m.at<cv::Vec3b>(cvRound(p.y), cvRound(p.x));
+}
+
+bool is(const cv::Vec3b &px, const cv::Scalar &c)
+{
+  return px[0] == c[0] && px[1] == c[1] && px[2] == c[2];
+}
+
+CycleRecord recordAt(const ServoConfig &c, const vpHomogeneousMatrix &cMhMeasured, bool detected)
+{
+  CycleRecord r;
+  r.t = 1.0;
+  r.servoActive = true;
+  r.detected = detected;
+  r.cMhTrue = c.initialCMh;
+  r.cMhMeasured = cMhMeasured;
+  r.e = vpColVector(5, 0.01);
+  r.eTrue = vpColVector(5, 0.01);
+  r.toolTwist = vpColVector(6, 0.0);
+  r.measuredTwist = vpColVector(6, 0.0);
+  return r;
+}
+
+struct Composed {
+  cv::Mat frame;
+  VideoLayout layout;
+  vpFeaturePointToPlane::Overlay overlay;
+  double scale;
+  CameraModel panelCamera;
+};
+
+Composed composeOne(const ServoConfig &c, const CycleRecord &r, const DepthImage *depth = nullptr,
+                    const CameraModel *depthCamera = nullptr)
+{
+  KinematicRobot robot(ServoLoop::initialWMt(c));
+  const Scene scene = videoScene(c, robot);
+  const CameraModel cam = depthCamera ? *depthCamera : d435Camera();
+  FrameComposer composer({640, 360}, c, scene, vpHomogeneousMatrix(0, 0, -3, 0, 0, 0), cam, "test");
+  VideoFrameInput in;
+  in.record = &r;
+  in.robot = robotPrimitives(robot, c.cMt);
+  in.wMc = c.wMh * r.cMhTrue.inverse();
+  in.depth = depth;
+  in.depthCamera = depthCamera;
+  const cv::Mat frame = composer.compose(in).clone();
+  return {frame, composer.layout(), composer.lastOverlay(), composer.lastOverlayScale(), composer.panelCamera()};
+}
+
+} // namespace
+
+TEST(VideoFrame, TheOverlayIsDrawnWhereTheFeatureSays)
+{
+  const ServoConfig c = loadServoConfigFile("config/paper_experiment.yaml");
+  // A measurement off the truth, so the measured and the desired axes are apart in the image.
+  const CycleRecord r = recordAt(c, c.initialCMh, true);
+  const Composed out = composeOne(c, r);
+  ASSERT_EQ(out.frame.size(), cv::Size(640, 360));
+
+  // The feature's own overlay, computed here from the same poses and the panel's camera.
+  vpFeaturePointToPlane f;
+  f.setAxisLength(c.axisLength);
+  f.buildFrom(c.initialCMh, c.desiredCMh);
+  const vpFeaturePointToPlane::Overlay o = f.overlay(out.panelCamera.intrinsics);
+  ASSERT_EQ(o.points.size(), 2u);
+  ASSERT_EQ(o.desiredAxis.size(), 1u);
+  EXPECT_DOUBLE_EQ(out.scale, 1.0);
+  ASSERT_EQ(out.overlay.points.size(), 2u);
+  const cv::Point2d origin = out.layout.camera.tl();
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_NEAR(out.overlay.points[i].get_u(), o.points[i].get_u(), 1e-9);
+    const cv::Point2d p = origin + overlayPixel(o.points[i], 1.0);
+    ASSERT_TRUE(out.layout.camera.contains(cv::Point(cvRound(p.x), cvRound(p.y)))) << "point " << i;
+    EXPECT_TRUE(is(pixel(out.frame, p), kMeasuredOverlay))
+        << "point " << i << " at " << p << ": " << pixel(out.frame, p);
+    // Four pixels out along the cross's arms, still the overlay; diagonally off, not.
+    EXPECT_TRUE(is(pixel(out.frame, p + cv::Point2d(4, 0)), kMeasuredOverlay));
+    EXPECT_TRUE(is(pixel(out.frame, p + cv::Point2d(0, -4)), kMeasuredOverlay));
+    EXPECT_FALSE(is(pixel(out.frame, p + cv::Point2d(5, 5)), kMeasuredOverlay));
+  }
+  // The desired axis: its midpoint is magenta (the measured axis is far from it at the start).
+  const auto &d = o.desiredAxis.front();
+  const cv::Point2d mid = origin + 0.5 * (overlayPixel(d.first, 1.0) + overlayPixel(d.second, 1.0));
+  EXPECT_TRUE(is(pixel(out.frame, mid), kDesiredOverlay)) << mid << ": " << pixel(out.frame, mid);
+}
+
+TEST(VideoFrame, TheOverlayIsScaledFromTheLoopsOwnD435Frame)
+{
+  const ServoConfig c = loadServoConfigFile("config/paper_experiment.yaml");
+  const CameraModel cam = d435Camera();
+  DepthImage depth;
+  depth.width = cam.width;
+  depth.height = cam.height;
+  depth.mm.assign(size_t(cam.width) * cam.height, 700);
+  const Composed out = composeOne(c, recordAt(c, c.initialCMh, true), &depth, &cam);
+  vpFeaturePointToPlane f;
+  f.setAxisLength(c.axisLength);
+  f.buildFrom(c.initialCMh, c.desiredCMh);
+  const vpFeaturePointToPlane::Overlay o = f.overlay(cam.intrinsics);
+  EXPECT_NEAR(out.scale, double(out.layout.camera.width) / cam.width, 1e-12);
+  for (const auto &ip : o.points) {
+    const cv::Point2d p = cv::Point2d(out.layout.camera.tl()) + overlayPixel(ip, out.scale);
+    EXPECT_TRUE(is(pixel(out.frame, p), kMeasuredOverlay)) << p;
+  }
+}
+
+TEST(VideoFrame, NoMeasurementNoOverlay)
+{
+  const ServoConfig c = loadServoConfigFile("config/paper_experiment.yaml");
+  const Composed out = composeOne(c, recordAt(c, c.initialCMh, false));
+  EXPECT_TRUE(out.overlay.points.empty());
+  vpFeaturePointToPlane f;
+  f.setAxisLength(c.axisLength);
+  f.buildFrom(c.initialCMh, c.desiredCMh);
+  for (const auto &ip : f.overlay(out.panelCamera.intrinsics).points) {
+    const cv::Point2d p = cv::Point2d(out.layout.camera.tl()) + overlayPixel(ip, 1.0);
+    EXPECT_FALSE(is(pixel(out.frame, p), kMeasuredOverlay)) << p;
+  }
+}
+
+TEST(VideoFrame, TheDepthPanelShowsTheWallAndTheHole)
+{
+  // Head-on at 0.6 m: the panel's centre sees into the bore (deeper, so redder), the corner the wall.
+  ServoConfig c = loadServoConfigFile("config/paper_experiment.yaml");
+  c.initialCMh = vpHomogeneousMatrix(0, 0, 0.6, 0, 0, 0);
+  const Composed out = composeOne(c, recordAt(c, c.initialCMh, false));
+  const vpCameraParameters &K = out.panelCamera.intrinsics;
+  const cv::Point2d centre = cv::Point2d(out.layout.camera.tl()) + cv::Point2d(K.get_u0(), K.get_v0());
+  const cv::Vec3b hole = pixel(out.frame, centre);
+  const cv::Vec3b wall = pixel(out.frame, centre + cv::Point2d(40, 30));
+  EXPECT_NE(hole, cv::Vec3b(0, 0, 0));
+  EXPECT_NE(wall, cv::Vec3b(0, 0, 0));
+  EXPECT_GT(int(hole[2]) - int(hole[0]), int(wall[2]) - int(wall[0])) << "hole " << hole << " wall " << wall;
+}
+
+TEST(VideoRobot, TheKr120sShapesSitOnItsLinkFrames)
+{
+  const Kr120Params p = loadKr120ParamsFile("config/kr120r2500pro.yaml");
+  ASSERT_FALSE(p.shapes.empty());
+  const vpHomogeneousMatrix cMt(0, 0.15, 0, 0, 0, 0);
+  const Kr120Model model(p, cMt);
+  const JointVector q = p.home;
+  const auto wMl = model.linkFrames(q);
+  // Link frames agree with the model's own kinematics: link_6 carries the flange.
+  const vpHomogeneousMatrix wMflange = wMl[5] * p.l6Mflange;
+  EXPECT_LT((wMflange.getTranslationVector() - model.wMflange(q).getTranslationVector()).frobeniusNorm(), 1e-9);
+  const std::vector<Primitive> prims = kr120Primitives(p, wMl);
+  ASSERT_EQ(prims.size(), p.shapes.size());
+  for (size_t i = 0; i < prims.size(); ++i) {
+    const Kr120Shape &s = p.shapes[i];
+    const vpHomogeneousMatrix expected = (s.link == 0 ? p.wMb : wMl[size_t(s.link - 1)]) * s.lMs;
+    EXPECT_LT((prims[i].wMp.getTranslationVector() - expected.getTranslationVector()).frobeniusNorm(), 1e-12);
+    EXPECT_EQ(prims[i].shape == Primitive::Shape::Cylinder, s.cylinder);
+  }
+  // The tool primitives end at the tool tip.
+  const auto tool = toolPrimitives(model.wMc(q), model.wMt(q), nullptr);
+  ASSERT_EQ(tool.size(), 3u);
+  const Primitive &nozzle = tool[1];
+  const vpTranslationVector tip =
+      (nozzle.wMp * vpHomogeneousMatrix(0, 0, 0.5 * nozzle.sizeZ, 0, 0, 0)).getTranslationVector();
+  EXPECT_LT((tip - model.wMt(q).getTranslationVector()).frobeniusNorm(), 1e-9);
+}
+
+TEST(VideoOutsideView, TheFittedViewpointShowsEveryPoint)
+{
+  const CameraModel cam = pinholeCamera(640, 400, kOutsideFov);
+  const std::vector<vpTranslationVector> pts = {{0, 0, 0}, {0, 0, 2.5}, {2.4, -0.6, 0}, {2.4, 0.6, 1.1}, {1.5, 0, 1}};
+  const vpHomogeneousMatrix wMv = fitOutsideView(pts, vpColVector({0, 0, 1}), vpColVector({1, 0, 0}), cam, 0.85);
+  const vpHomogeneousMatrix vMw = wMv.inverse();
+  double uMin = 1e9, uMax = -1e9, vMin = 1e9, vMax = -1e9;
+  for (const auto &p : pts) {
+    const vpTranslationVector q = vMw * p;
+    ASSERT_GT(q[2], 0.3);
+    const double u = cam.intrinsics.get_u0() + cam.intrinsics.get_px() * q[0] / q[2];
+    const double v = cam.intrinsics.get_v0() + cam.intrinsics.get_py() * q[1] / q[2];
+    uMin = std::min(uMin, u), uMax = std::max(uMax, u), vMin = std::min(vMin, v), vMax = std::max(vMax, v);
+  }
+  EXPECT_GE(uMin, 0.07 * 640 - 1);
+  EXPECT_LE(uMax, 0.93 * 640 + 1);
+  EXPECT_GE(vMin, 0.07 * 400 - 1);
+  EXPECT_LE(vMax, 0.93 * 400 + 1);
+  // Tight: some point touches the fill limit, so the scene is not lost in the distance.
+  EXPECT_TRUE(uMin < 0.08 * 640 || uMax > 0.92 * 640 || vMin < 0.08 * 400 || vMax > 0.92 * 400);
+  // The world's up is the image's up.
+  EXPECT_LT(wMv[2][1], 0.0);
+}
