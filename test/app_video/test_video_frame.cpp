@@ -77,15 +77,16 @@ Composed composeOne(const ServoConfig &c, const CycleRecord &r, const DepthImage
 TEST(VideoFrame, TheOverlayIsDrawnWhereTheFeatureSays)
 {
   const ServoConfig c = loadServoConfigFile("config/paper_experiment.yaml");
-  // A measurement off the truth, so the measured and the desired axes are apart in the image.
-  const CycleRecord r = recordAt(c, c.initialCMh, true);
+  // A measurement well off the goal, so the measured and the desired axes are apart in the image.
+  const vpHomogeneousMatrix measured(0.2, -0.05, 0.7, 0, 0, 0);
+  const CycleRecord r = recordAt(c, measured, true);
   const Composed out = composeOne(c, r);
   ASSERT_EQ(out.frame.size(), cv::Size(640, 360));
 
   // The feature's own overlay, computed here from the same poses and the panel's camera.
   vpFeaturePointToPlane f;
   f.setAxisLength(c.axisLength);
-  f.buildFrom(c.initialCMh, c.desiredCMh);
+  f.buildFrom(measured, c.desiredCMh);
   const vpFeaturePointToPlane::Overlay o = f.overlay(out.panelCamera.intrinsics);
   ASSERT_EQ(o.points.size(), 2u);
   ASSERT_EQ(o.desiredAxis.size(), 1u);
@@ -96,17 +97,19 @@ TEST(VideoFrame, TheOverlayIsDrawnWhereTheFeatureSays)
     EXPECT_NEAR(out.overlay.points[i].get_u(), o.points[i].get_u(), 1e-9);
     const cv::Point2d p = origin + overlayPixel(o.points[i], 1.0);
     ASSERT_TRUE(out.layout.camera.contains(cv::Point(cvRound(p.x), cvRound(p.y)))) << "point " << i;
-    EXPECT_TRUE(is(pixel(out.frame, p), kMeasuredOverlay))
-        << "point " << i << " at " << p << ": " << pixel(out.frame, p);
-    // Four pixels out along the cross's arms, still the overlay; diagonally off, not.
-    EXPECT_TRUE(is(pixel(out.frame, p + cv::Point2d(4, 0)), kMeasuredOverlay));
-    EXPECT_TRUE(is(pixel(out.frame, p + cv::Point2d(0, -4)), kMeasuredOverlay));
-    EXPECT_FALSE(is(pixel(out.frame, p + cv::Point2d(5, 5)), kMeasuredOverlay));
+    // The ring around the point: its pixels at the ring's radius are the overlay colour, in every direction.
+    for (const cv::Point2d dir : {cv::Point2d(1, 0), cv::Point2d(-1, 0), cv::Point2d(0, 1), cv::Point2d(0, -1)}) {
+      const cv::Point2d q = p + kPointRing * dir;
+      EXPECT_TRUE(is(pixel(out.frame, q), kMeasuredOverlay))
+          << "point " << i << " ring at " << q << ": " << pixel(out.frame, q);
+    }
   }
-  // The desired axis: its midpoint is magenta (the measured axis is far from it at the start).
-  const auto &d = o.desiredAxis.front();
-  const cv::Point2d mid = origin + 0.5 * (overlayPixel(d.first, 1.0) + overlayPixel(d.second, 1.0));
-  EXPECT_TRUE(is(pixel(out.frame, mid), kDesiredOverlay)) << mid << ": " << pixel(out.frame, mid);
+  // The desired axis: the ring at its end next to p1, on the side away from the measured points, is magenta.
+  const cv::Point2d foot = origin + overlayPixel(o.desiredAxis.front().first, 1.0);
+  const cv::Point2d p1 = origin + overlayPixel(o.points[0], 1.0);
+  ASSERT_GT(cv::norm(foot - p1), 2.0 * (kPointRing + kDesiredRing)) << "the test needs the axes apart";
+  const cv::Point2d away = foot + kDesiredRing * (foot - p1) / cv::norm(foot - p1);
+  EXPECT_TRUE(is(pixel(out.frame, away), kDesiredOverlay)) << away << ": " << pixel(out.frame, away);
 }
 
 TEST(VideoFrame, TheOverlayIsScaledFromTheLoopsOwnD435Frame)
@@ -124,7 +127,8 @@ TEST(VideoFrame, TheOverlayIsScaledFromTheLoopsOwnD435Frame)
   const vpFeaturePointToPlane::Overlay o = f.overlay(cam.intrinsics);
   EXPECT_NEAR(out.scale, double(out.layout.camera.width) / cam.width, 1e-12);
   for (const auto &ip : o.points) {
-    const cv::Point2d p = cv::Point2d(out.layout.camera.tl()) + overlayPixel(ip, out.scale);
+    const cv::Point2d p =
+        cv::Point2d(out.layout.camera.tl()) + overlayPixel(ip, out.scale) + cv::Point2d(-kPointRing, 0);
     EXPECT_TRUE(is(pixel(out.frame, p), kMeasuredOverlay)) << p;
   }
 }
@@ -138,7 +142,7 @@ TEST(VideoFrame, NoMeasurementNoOverlay)
   f.setAxisLength(c.axisLength);
   f.buildFrom(c.initialCMh, c.desiredCMh);
   for (const auto &ip : f.overlay(out.panelCamera.intrinsics).points) {
-    const cv::Point2d p = cv::Point2d(out.layout.camera.tl()) + overlayPixel(ip, 1.0);
+    const cv::Point2d p = cv::Point2d(out.layout.camera.tl()) + overlayPixel(ip, 1.0) + cv::Point2d(-kPointRing, 0);
     EXPECT_FALSE(is(pixel(out.frame, p), kMeasuredOverlay)) << p;
   }
 }

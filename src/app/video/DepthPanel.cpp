@@ -17,22 +17,17 @@ cv::Point fixedPoint(const cv::Point2d &p)
   return {cvRound(p.x * kOne), cvRound(p.y * kOne)};
 }
 
-void outlinedLine(cv::Mat &img, const cv::Point2d &a, const cv::Point2d &b, const cv::Scalar &c)
+// Two passes: every black outline first, then every colour stroke, so that one mark's outline never cuts another.
+void line(cv::Mat &img, const cv::Point2d &a, const cv::Point2d &b, const cv::Scalar &c, bool outline)
 {
-  cv::line(img, fixedPoint(a), fixedPoint(b), kOutline, 4, cv::LINE_AA, kShift);
-  cv::line(img, fixedPoint(a), fixedPoint(b), c, 2, cv::LINE_AA, kShift);
+  cv::line(img, fixedPoint(a), fixedPoint(b), outline ? kOutline : c, outline ? 3 : 1, cv::LINE_AA, kShift);
 }
 
-void outlinedCross(cv::Mat &img, const cv::Point2d &p, const cv::Scalar &c)
+// A ring framing a point rather than a cross covering it: the hole stays visible inside. Not anti-aliased, so the
+// ring's pixels are exactly the overlay colour.
+void ring(cv::Mat &img, const cv::Point2d &p, int radius, const cv::Scalar &c, bool outline)
 {
-  const double r = 7;
-  for (int pass = 0; pass < 2; ++pass) {
-    const cv::Scalar &col = pass == 0 ? kOutline : c;
-    const int th = pass == 0 ? 4 : 2;
-    // Not anti-aliased: the centre pixel is exactly the overlay colour.
-    cv::line(img, fixedPoint(p - cv::Point2d(r, 0)), fixedPoint(p + cv::Point2d(r, 0)), col, th, cv::LINE_8, kShift);
-    cv::line(img, fixedPoint(p - cv::Point2d(0, r)), fixedPoint(p + cv::Point2d(0, r)), col, th, cv::LINE_8, kShift);
-  }
+  cv::circle(img, fixedPoint(p), radius << kShift, outline ? kOutline : c, outline ? 4 : 2, cv::LINE_8, kShift);
 }
 } // namespace
 
@@ -73,12 +68,17 @@ cv::Point2d overlayPixel(const vpImagePoint &ip, double scale)
 
 void drawFeatureOverlay(cv::Mat &panel, const vpFeaturePointToPlane::Overlay &overlay, double scale)
 {
-  for (const auto &l : overlay.desiredAxis)
-    outlinedLine(panel, overlayPixel(l.first, scale), overlayPixel(l.second, scale), kDesiredOverlay);
-  for (const auto &l : overlay.axis)
-    outlinedLine(panel, overlayPixel(l.first, scale), overlayPixel(l.second, scale), kMeasuredOverlay);
-  for (const auto &p : overlay.points)
-    outlinedCross(panel, overlayPixel(p, scale), kMeasuredOverlay);
+  for (bool outline : {true, false}) {
+    // The desired axis, with a wider ring where p1 should be: at convergence the two rings are concentric.
+    for (const auto &l : overlay.desiredAxis) {
+      line(panel, overlayPixel(l.first, scale), overlayPixel(l.second, scale), kDesiredOverlay, outline);
+      ring(panel, overlayPixel(l.first, scale), kDesiredRing, kDesiredOverlay, outline);
+    }
+    for (const auto &l : overlay.axis)
+      line(panel, overlayPixel(l.first, scale), overlayPixel(l.second, scale), kMeasuredOverlay, outline);
+    for (const auto &p : overlay.points)
+      ring(panel, overlayPixel(p, scale), kPointRing, kMeasuredOverlay, outline);
+  }
 }
 
 } // namespace p2pvs

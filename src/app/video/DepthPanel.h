@@ -12,6 +12,8 @@ namespace p2pvs
 //! Overlay colours (BGR): neither occurs in the turbo colour map, so they stand out on any depth.
 const cv::Scalar kMeasuredOverlay(255, 255, 255); //!< the measured hole: crosses on p1, p2 and the axis p1-p2
 const cv::Scalar kDesiredOverlay(255, 0, 255);    //!< the desired axis beside them
+constexpr int kPointRing = 8;                     //!< px, radius of the ring around each measured point
+constexpr int kDesiredRing = 12;                  //!< px, radius of the ring around the desired axis's end next to p1
 
 //! Depth (CV_32FC1, metres, 0 = none) from an ideal render.
 cv::Mat depthMetres(const IdealFrame &frame);

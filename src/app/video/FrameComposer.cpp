@@ -99,7 +99,7 @@ FrameComposer::FrameComposer(const cv::Size &frameSize, const ServoConfig &confi
   m_feature.setPlanesFromDesiredPose(config.desiredCMh);
   // One colour scale for the whole video: from the sensor's near limit to past the farther of start and goal.
   const double zStart = config.initialCMh[2][3], zGoal = config.desiredCMh[2][3];
-  m_depthNear = 0.2;
+  m_depthNear = 0.3; // the D435's own minimum range
   m_depthFar = std::max(1.0, 1.6 * std::max(zStart, zGoal));
   m_speed.addLimit(1000 * config.vMax, "v_max", kRed);
   m_turn.addLimit(vpMath::deg(config.wMax), "w_max", kRed);

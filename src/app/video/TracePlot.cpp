@@ -17,16 +17,19 @@ const cv::Scalar kAxis(60, 60, 60);
 const cv::Scalar kGrid(225, 225, 225);
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
+// Tick labels: as short as the value allows (40, 2.5, 0.05).
 std::string number(double v)
 {
   char buf[32];
-  const double a = std::abs(v);
-  if (a >= 100 || a == 0)
-    std::snprintf(buf, sizeof buf, "%.0f", v);
-  else if (a >= 1)
-    std::snprintf(buf, sizeof buf, "%.1f", v);
-  else
-    std::snprintf(buf, sizeof buf, "%.2g", v);
+  std::snprintf(buf, sizeof buf, "%.3g", std::abs(v) < 1e-12 ? 0.0 : v);
+  return buf;
+}
+
+// Legend values: a fixed number of decimals, so the legend does not jump about as the values shrink.
+std::string value(double v)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof buf, std::abs(v) >= 10 ? "%.0f" : "%.2f", v);
   return buf;
 }
 
@@ -101,7 +104,7 @@ void TracePlot::draw(cv::Mat &region) const
     const cv::Size ts = cv::getTextSize(s, kFont, fs, 1, &base);
     cv::putText(region, s, {area.x - ts.width - 4, p.y + ts.height / 2}, kFont, fs, kAxis, 1, cv::LINE_AA);
   }
-  const double tStep = niceStep(tSpan, 8);
+  const double tStep = niceStep(tSpan, std::max(2, area.width / 55)); // labels need some 55 px each
   for (double t = 0; t <= tSpan + 1e-9; t += tStep) {
     const cv::Point p = px(t, yMin);
     cv::line(region, {p.x, area.y}, p, kGrid, 1);
@@ -123,9 +126,10 @@ void TracePlot::draw(cv::Mat &region) const
     for (double sgn : m_symmetric ? std::vector<double>{1, -1} : std::vector<double>{1}) {
       const cv::Point a = px(0, sgn * l.value), b = px(tSpan, sgn * l.value);
       dashedLine(region, a, b, l.colour);
-      if (sgn > 0)
-        cv::putText(region, l.label, {b.x - cv::getTextSize(l.label, kFont, fs, 1, &base).width - 3, a.y - 4}, kFont,
-                    fs, l.colour, 1, cv::LINE_AA);
+      if (sgn > 0) { // under the line at the right, clear of the legend at the top left
+        const cv::Size ls = cv::getTextSize(l.label, kFont, fs, 1, &base);
+        cv::putText(region, l.label, {b.x - ls.width - 3, a.y + ls.height + 4}, kFont, fs, l.colour, 1, cv::LINE_AA);
+      }
     }
   }
   cv::Mat inside = region(area);
@@ -140,7 +144,7 @@ void TracePlot::draw(cv::Mat &region) const
   // Legend along the top, with each series' current value.
   int x = area.x + 6;
   for (size_t i = 0; i < m_series.size(); ++i) {
-    const std::string s = m_series[i].name + (m_t.empty() ? "" : " " + number(m_values[i].back()));
+    const std::string s = m_series[i].name + (m_t.empty() ? "" : " " + value(m_values[i].back()));
     cv::line(region, {x, area.y + 12}, {x + 14, area.y + 12}, m_series[i].colour, 2 * th);
     cv::putText(region, s, {x + 18, area.y + 12 + 4}, kFont, fs, kAxis, 1, cv::LINE_AA);
     x += 22 + cv::getTextSize(s, kFont, fs, 1, &base).width + 8;
