@@ -99,7 +99,7 @@ TEST(VideoFrame, TheOverlayIsDrawnWhereTheFeatureSays)
     ASSERT_TRUE(out.layout.camera.contains(cv::Point(cvRound(p.x), cvRound(p.y)))) << "point " << i;
     // The ring around the point: its pixels at the ring's radius are the overlay colour, in every direction.
     for (const cv::Point2d dir : {cv::Point2d(1, 0), cv::Point2d(-1, 0), cv::Point2d(0, 1), cv::Point2d(0, -1)}) {
-      const cv::Point2d q = p + kPointRing * dir;
+      const cv::Point2d q = p + pointRing(out.layout.camera.width) * dir;
       EXPECT_TRUE(is(pixel(out.frame, q), kMeasuredOverlay))
           << "point " << i << " ring at " << q << ": " << pixel(out.frame, q);
     }
@@ -107,8 +107,9 @@ TEST(VideoFrame, TheOverlayIsDrawnWhereTheFeatureSays)
   // The desired axis: the ring at its end next to p1, on the side away from the measured points, is magenta.
   const cv::Point2d foot = origin + overlayPixel(o.desiredAxis.front().first, 1.0);
   const cv::Point2d p1 = origin + overlayPixel(o.points[0], 1.0);
-  ASSERT_GT(cv::norm(foot - p1), 2.0 * (kPointRing + kDesiredRing)) << "the test needs the axes apart";
-  const cv::Point2d away = foot + kDesiredRing * (foot - p1) / cv::norm(foot - p1);
+  ASSERT_GT(cv::norm(foot - p1), 2.0 * (pointRing(out.layout.camera.width) + desiredRing(out.layout.camera.width)))
+      << "the test needs the axes apart";
+  const cv::Point2d away = foot + desiredRing(out.layout.camera.width) * (foot - p1) / cv::norm(foot - p1);
   EXPECT_TRUE(is(pixel(out.frame, away), kDesiredOverlay)) << away << ": " << pixel(out.frame, away);
 }
 
@@ -127,8 +128,8 @@ TEST(VideoFrame, TheOverlayIsScaledFromTheLoopsOwnD435Frame)
   const vpFeaturePointToPlane::Overlay o = f.overlay(cam.intrinsics);
   EXPECT_NEAR(out.scale, double(out.layout.camera.width) / cam.width, 1e-12);
   for (const auto &ip : o.points) {
-    const cv::Point2d p =
-        cv::Point2d(out.layout.camera.tl()) + overlayPixel(ip, out.scale) + cv::Point2d(-kPointRing, 0);
+    const cv::Point2d p = cv::Point2d(out.layout.camera.tl()) + overlayPixel(ip, out.scale) +
+                          cv::Point2d(-pointRing(out.layout.camera.width), 0);
     EXPECT_TRUE(is(pixel(out.frame, p), kMeasuredOverlay)) << p;
   }
 }
@@ -142,7 +143,8 @@ TEST(VideoFrame, NoMeasurementNoOverlay)
   f.setAxisLength(c.axisLength);
   f.buildFrom(c.initialCMh, c.desiredCMh);
   for (const auto &ip : f.overlay(out.panelCamera.intrinsics).points) {
-    const cv::Point2d p = cv::Point2d(out.layout.camera.tl()) + overlayPixel(ip, 1.0) + cv::Point2d(-kPointRing, 0);
+    const cv::Point2d p = cv::Point2d(out.layout.camera.tl()) + overlayPixel(ip, 1.0) +
+                          cv::Point2d(-pointRing(out.layout.camera.width), 0);
     EXPECT_FALSE(is(pixel(out.frame, p), kMeasuredOverlay)) << p;
   }
 }

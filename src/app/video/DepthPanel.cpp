@@ -11,6 +11,7 @@ namespace
 const cv::Scalar kOutline(0, 0, 0);
 constexpr int kShift = 4; // sub-pixel bits for cv drawing: the overlay lands where overlay() says, not rounded twice
 constexpr double kOne = 1 << kShift;
+constexpr float kEdgeStep = 0.02f; // m per pixel: a step in depth, not a slanted surface seen at a grazing angle
 
 cv::Point fixedPoint(const cv::Point2d &p)
 {
@@ -20,7 +21,7 @@ cv::Point fixedPoint(const cv::Point2d &p)
 // Two passes: every black outline first, then every colour stroke, so that one mark's outline never cuts another.
 void line(cv::Mat &img, const cv::Point2d &a, const cv::Point2d &b, const cv::Scalar &c, bool outline)
 {
-  cv::line(img, fixedPoint(a), fixedPoint(b), outline ? kOutline : c, outline ? 3 : 1, cv::LINE_AA, kShift);
+  cv::line(img, fixedPoint(a), fixedPoint(b), outline ? kOutline : c, outline ? 4 : 2, cv::LINE_AA, kShift);
 }
 
 // A ring framing a point rather than a cross covering it: the hole stays visible inside. Not anti-aliased, so the
@@ -56,6 +57,12 @@ cv::Mat colourMapDepth(const cv::Mat &depthM, double near, double far, const cv:
   d.convertTo(grey, CV_8UC1, 255.0 / (far - near), -255.0 * near / (far - near));
   cv::Mat out;
   cv::applyColorMap(grey, out, cv::COLORMAP_TURBO);
+  // Depth steps (the hole's rim, the wall's edges) darkened: the colours alone hardly tell a 50 mm bore from the wall.
+  cv::Mat gx, gy;
+  cv::Sobel(d, gx, CV_32F, 1, 0, 3, 0.125);
+  cv::Sobel(d, gy, CV_32F, 0, 1, 3, 0.125);
+  cv::Mat step = cv::abs(gx) + cv::abs(gy) > kEdgeStep;
+  out.setTo(cv::Scalar(40, 40, 40), step);
   out.setTo(cv::Scalar(0, 0, 0), d <= 0.0f);
   return out;
 }
@@ -68,16 +75,17 @@ cv::Point2d overlayPixel(const vpImagePoint &ip, double scale)
 
 void drawFeatureOverlay(cv::Mat &panel, const vpFeaturePointToPlane::Overlay &overlay, double scale)
 {
+  const int rp = pointRing(panel.cols), rd = desiredRing(panel.cols);
   for (bool outline : {true, false}) {
     // The desired axis, with a wider ring where p1 should be: at convergence the two rings are concentric.
     for (const auto &l : overlay.desiredAxis) {
       line(panel, overlayPixel(l.first, scale), overlayPixel(l.second, scale), kDesiredOverlay, outline);
-      ring(panel, overlayPixel(l.first, scale), kDesiredRing, kDesiredOverlay, outline);
+      ring(panel, overlayPixel(l.first, scale), rd, kDesiredOverlay, outline);
     }
     for (const auto &l : overlay.axis)
       line(panel, overlayPixel(l.first, scale), overlayPixel(l.second, scale), kMeasuredOverlay, outline);
     for (const auto &p : overlay.points)
-      ring(panel, overlayPixel(p, scale), kPointRing, kMeasuredOverlay, outline);
+      ring(panel, overlayPixel(p, scale), rp, kMeasuredOverlay, outline);
   }
 }
 

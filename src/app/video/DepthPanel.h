@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 
+#include <algorithm>
+
+#include <algorithm>
+
 #include <opencv2/core.hpp>
 
 #include <p2pvs/features/vpFeaturePointToPlane.h>
@@ -12,8 +16,17 @@ namespace p2pvs
 //! Overlay colours (BGR): neither occurs in the turbo colour map, so they stand out on any depth.
 const cv::Scalar kMeasuredOverlay(255, 255, 255); //!< the measured hole: crosses on p1, p2 and the axis p1-p2
 const cv::Scalar kDesiredOverlay(255, 0, 255);    //!< the desired axis beside them
-constexpr int kPointRing = 8;                     //!< px, radius of the ring around each measured point
-constexpr int kDesiredRing = 12;                  //!< px, radius of the ring around the desired axis's end next to p1
+//! Radius (px) of the ring around each measured point: it grows with the panel, so it frames the hole (some 24 px
+//! across at the goal in a 576 px wide panel) instead of covering its rim.
+inline int pointRing(int panelWidth)
+{
+  return std::max(6, panelWidth / 36);
+}
+//! Radius (px) of the ring around the desired axis's end next to p1: wider, so that at the goal the rings nest.
+inline int desiredRing(int panelWidth)
+{
+  return pointRing(panelWidth) * 3 / 2;
+}
 
 //! Depth (CV_32FC1, metres, 0 = none) from an ideal render.
 cv::Mat depthMetres(const IdealFrame &frame);

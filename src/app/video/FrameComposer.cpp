@@ -174,8 +174,7 @@ void FrameComposer::drawCamera(const VideoFrameInput &in)
   }
   const double fs = std::clamp(panel.rows / 700.0, 0.32, 0.55);
   caption(panel,
-          fmt("camera depth, %.1f (blue) to %.1f m (red); hole: white, desired axis: magenta", m_depthNear, m_depthFar),
-          fs);
+          fmt("camera depth %.1f-%.1f m | white: measured hole | magenta: desired axis", m_depthNear, m_depthFar), fs);
   if (!r.detected)
     text(panel, r.lost ? "HOLE LOST" : "no measurement", {8, panel.rows - 10}, 1.6 * fs, kRed, 2);
 }
