@@ -105,19 +105,20 @@ void TracePlot::draw(cv::Mat &region) const
     cv::putText(region, s, {area.x - ts.width - 4, p.y + ts.height / 2}, kFont, fs, kAxis, 1, cv::LINE_AA);
   }
   const double tStep = niceStep(tSpan, std::max(2, area.width / 55)); // labels need some 55 px each
+  int base = 0;
+  const cv::Size xl = cv::getTextSize("t (s)", kFont, fs, 1, &base);
   for (double t = 0; t <= tSpan + 1e-9; t += tStep) {
     const cv::Point p = px(t, yMin);
     cv::line(region, {p.x, area.y}, p, kGrid, 1);
     const std::string s = number(t);
-    int base = 0;
     const cv::Size ts = cv::getTextSize(s, kFont, fs, 1, &base);
-    cv::putText(region, s, {p.x - ts.width / 2, p.y + ts.height + 5}, kFont, fs, kAxis, 1, cv::LINE_AA);
+    // Centred under its tick, but kept inside the panel (the last one would run into the next panel).
+    const int x = std::min(p.x - ts.width / 2, region.cols - ts.width - 2);
+    cv::putText(region, s, {x, p.y + ts.height + 5}, kFont, fs, kAxis, 1, cv::LINE_AA);
   }
   cv::rectangle(region, area, kAxis, 1);
   if (m_symmetric)
     cv::line(region, px(0, 0), px(tSpan, 0), kAxis, 1);
-  int base = 0;
-  const cv::Size xl = cv::getTextSize("t (s)", kFont, fs, 1, &base);
   cv::putText(region, "t (s)", {area.x + area.width - xl.width, region.rows - 3}, kFont, fs, kAxis, 1, cv::LINE_AA);
   cv::putText(region, m_title + " (" + m_unit + ")", {4, top - 8}, kFont, fs * 1.1, kAxis, 1, cv::LINE_AA);
 
