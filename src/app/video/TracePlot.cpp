@@ -29,7 +29,8 @@ std::string number(double v)
 std::string value(double v)
 {
   char buf[32];
-  std::snprintf(buf, sizeof buf, std::abs(v) >= 10 ? "%.0f" : "%.2f", v);
+  const double a = std::abs(v);
+  std::snprintf(buf, sizeof buf, a >= 10 ? "%.0f" : a >= 1 ? "%.1f" : "%.2f", v);
   return buf;
 }
 
