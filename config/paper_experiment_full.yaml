@@ -54,4 +54,5 @@ measurement:           # how the hole's measurements are used (camera frames are
   jump_axis: 5.0       # deg, ... or a hole axis turned this much (the roll about the axis is free)
   accept_after: 5      # that many outliers in a row are taken as the hole having really moved
 
-scene: {}              # the wall, the hole (50 mm x 150 mm), the floor and a post around wMh: see config/scene.yaml
+scene:                 # the wall, the hole (50 mm x 150 mm), the floor and a post around wMh: see config/scene.yaml
+  floor: {below_hole: 0.6}  # m: the floor at the robot's base, 0.6 m below the hole

@@ -7,6 +7,7 @@
 
 #include <visp3/core/vpMath.h>
 
+#include "D435HoleSensor.h"
 #include "Kr120Setup.h"
 #include "Plots.h"
 #include "RunSetup.h"
@@ -55,6 +56,7 @@ int runServoCommand(const ServoOptions &o)
   const auto *kr120 = dynamic_cast<const Kr120Robot *>(robot.get());
   std::unique_ptr<Kr120RunMonitor> monitor = kr120 ? std::make_unique<Kr120RunMonitor>(*kr120) : nullptr;
   std::unique_ptr<VideoRecorder> video = makeServoVideo(o.video, o.out, config, *robot);
+  const auto *d435 = dynamic_cast<const D435HoleSensor *>(sensor.get());
   ServoSummary summary;
   {
     ServoLog log((std::filesystem::path(o.out) / "log.csv").string(),
@@ -67,7 +69,9 @@ int runServoCommand(const ServoOptions &o)
       } else {
         log.write(r);
       }
-      if (video)
+      if (video && d435)
+        video->observe(r, &d435->lastCapture().depth, &d435->camera());
+      else if (video)
         video->observe(r);
     });
   } // the log is complete on disk before the plots read it

@@ -41,6 +41,9 @@ std::unique_ptr<VideoRecorder> makeServoVideo(const VideoCliOptions &o, const st
   const std::filesystem::path f(o.file);
   s.path = (f.is_absolute() ? f : std::filesystem::path(outDir) / f).string();
   s.size = parseVideoSize(o.size);
+  // With a D435 in the loop the video shows its frames, and the scene it renders; else its own view of the default.
+  if (config.camera == "d435")
+    return std::make_unique<VideoRecorder>(s, config, robot, config.scene, config.d435.camera);
   return std::make_unique<VideoRecorder>(s, config, robot, videoScene(config, robot), d435Camera());
 }
 
