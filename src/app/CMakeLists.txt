@@ -9,6 +9,8 @@ add_library(p2pvs_app STATIC
   Campaign.cpp
   CampaignCommand.cpp
   ConvergenceTracker.cpp
+  DetectCommand.cpp
+  DetectConfig.cpp
   Kr120Config.cpp
   Kr120Setup.cpp
   KukaPose.cpp
@@ -25,7 +27,7 @@ add_library(p2pvs_app STATIC
   Viewpoint.cpp
 )
 target_include_directories(p2pvs_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(p2pvs_app PUBLIC p2pvs_features p2pvs_sim yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(p2pvs_app PUBLIC p2pvs_features p2pvs_sim p2pvs_vision yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(p2pvs_app PRIVATE
   P2PVS_SOURCE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
   P2PVS_INSTALLED_SCRIPTS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/p2pvs")

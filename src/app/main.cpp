@@ -7,6 +7,7 @@
 
 #include "CampaignCommand.h"
 #include "ConfigNode.h"
+#include "DetectCommand.h"
 #include "RenderCommand.h"
 #include "ServoCommand.h"
 
@@ -17,6 +18,7 @@ int main(int argc, char **argv)
   p2pvs::addServoCommand(app);
   p2pvs::addCampaignCommands(app);
   p2pvs::addRenderCommand(app);
+  p2pvs::addDetectCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError &e) {

@@ -109,7 +109,9 @@ std::optional<BoreAxis> fitBoreAxis(const Cloud &cloud, const std::vector<std::u
   if (b.axis.dot(plane.n) < 0)
     b.axis = -b.axis;
   if (b.inliers < params.boreMinPoints / 3 || b.inliers < 0.2 * side->size()) {
-    why = "the cylinder holds " + std::to_string(b.inliers) + " of " + std::to_string(side->size()) + " side points";
+    why = "the cylinder (radius " + std::to_string(b.radius * 1000) + " mm, axis " + std::to_string(b.axis.x()) + " " +
+          std::to_string(b.axis.y()) + " " + std::to_string(b.axis.z()) + ") holds " + std::to_string(b.inliers) +
+          " of " + std::to_string(side->size()) + " side points";
     return std::nullopt;
   }
   // The bore's axis must run through the mouth found on the wall.

@@ -89,11 +89,16 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
   const auto clusters = clusterRim(rim, params.rimClusterPixels * footprint, std::max(8, minRim));
 
   std::vector<RimCircle> holes;
-  std::string lastWhy = "no rim of a hole's size";
+  std::string bestWhy = "no rim of a hole's size";
+  int bestStage = 0;
   for (const auto &cluster : clusters) {
-    std::optional<RimCircle> c = fitRimCircle(rim, cluster, *plane, K, params, why);
+    int stage = 0;
+    std::optional<RimCircle> c = fitRimCircle(rim, cluster, *plane, K, params, why, stage);
     if (!c) {
-      lastWhy = why;
+      if (stage > bestStage) { // the most hole-like rim explains the failure best
+        bestStage = stage;
+        bestWhy = why;
+      }
       continue;
     }
     // One hole's rim split in two clusters must not count twice.
@@ -109,7 +114,7 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
   }
   if (holes.empty())
     return failed(HoleDetectionFailure::NoHoleSizedOpening,
-                  std::to_string(clusters.size()) + " rim clusters, last: " + lastWhy);
+                  std::to_string(clusters.size()) + " rim clusters; the most hole-like: " + bestWhy);
 
   std::size_t best = 0;
   if (params.expectedPosition) {
@@ -131,10 +136,15 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
   if (params.fitBoreAxis) {
     std::string boreWhy;
     if (const std::optional<BoreAxis> b = fitBoreAxis(in, labels, K, *plane, mouth, params, boreWhy)) {
-      if (std::acos(std::clamp(b->axis.dot(plane->n), -1.0, 1.0)) > params.boreMinTiltDeg * M_PI / 180.0) {
+      const double tilt = std::acos(std::clamp(b->axis.dot(plane->n), -1.0, 1.0));
+      if (tilt > params.boreMinTiltDeg * M_PI / 180.0) {
         axis = b->axis;
         d.axisFromBore = true;
+      } else {
+        d.boreNote = "bore axis " + std::to_string(tilt * 180 / M_PI) + " deg from the wall normal: normal kept";
       }
+    } else {
+      d.boreNote = boreWhy;
     }
   }
   d.cMh = holeFrame(mouth.centre, axis);

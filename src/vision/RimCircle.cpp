@@ -22,8 +22,9 @@ double wallFootprint(const Eigen::Vector3d &p, const WallPlane &plane, const Cam
 
 std::optional<RimCircle> fitRimCircle(const std::vector<RimPoint> &rim, const std::vector<int> &cluster,
                                       const WallPlane &plane, const CameraIntrinsics &K,
-                                      const HoleDetectorParams &params, std::string &why)
+                                      const HoleDetectorParams &params, std::string &why, int &stage)
 {
+  stage = 1;
   RimCircle c;
   c.points = static_cast<int>(cluster.size());
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
@@ -82,6 +83,7 @@ std::optional<RimCircle> fitRimCircle(const std::vector<RimPoint> &rim, const st
   seg.setMaxIterations(300);
   seg.setProbability(0.999);
   seg.setInputCloud(flat);
+  stage = 2;
   pcl::PointIndices inliers;
   pcl::ModelCoefficients coefficients;
   seg.segment(inliers, coefficients);
@@ -89,6 +91,7 @@ std::optional<RimCircle> fitRimCircle(const std::vector<RimPoint> &rim, const st
     why = "no circle of the expected size through the rim";
     return std::nullopt;
   }
+  stage = 3;
   const Eigen::Vector2d centre2(coefficients.values[0], coefficients.values[1]);
   c.radius = coefficients.values[2];
   if (!std::isfinite(c.radius) || !centre2.allFinite() || c.radius < rMin || c.radius > rMax) {
@@ -115,6 +118,7 @@ std::optional<RimCircle> fitRimCircle(const std::vector<RimPoint> &rim, const st
       ++inward;
   }
   c.rms = c.inliers ? std::sqrt(sum / c.inliers) : 0;
+  stage = 4;
   const int covered = static_cast<int>(std::count(sector, sector + kSectors, true));
   const double circumferencePixels = 2 * M_PI * c.radius / c.footprint;
   if (c.inliers < params.minRimFraction * circumferencePixels) {
@@ -122,11 +126,13 @@ std::optional<RimCircle> fitRimCircle(const std::vector<RimPoint> &rim, const st
           std::to_string(static_cast<int>(circumferencePixels)) + " pixels round";
     return std::nullopt;
   }
+  stage = 5;
   if (covered < params.minCoverageSectors) {
     why = "the rim covers " + std::to_string(covered) + " of " + std::to_string(kSectors) + " sectors";
     return std::nullopt;
   }
-  if (inward < 0.8 * c.inliers) {
+  stage = 6;
+  if (inward < 0.5 * c.inliers) {
     why = "the opening is not inside the circle (an island, not a hole)";
     return std::nullopt;
   }

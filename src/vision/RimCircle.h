@@ -27,12 +27,13 @@ struct RimCircle {
 /*!
   Circle (SACMODEL_CIRCLE2D, in wall-plane coordinates) through one rim cluster, radius limited to the expected
   one within tolerance; accepted when enough of the circumference is on it, all round (angular sectors), with
-  the opening on the inside. A hole drilled at an angle has an elliptic mouth; within 15 degrees its axes
-  differ by under 4%, and its centre is still where the axis meets the wall.
+  the opening on the inside. On failure, stage says how far the rim got (1: shape, 2: circle, 3: radius,
+  4: length, 5: coverage, 6: inside), so the caller can report the most hole-like rim. A hole drilled at an angle has an
+  elliptic mouth; within 15 degrees its axes differ by under 4%, and its centre is still where the axis meets the wall.
 */
 std::optional<RimCircle> fitRimCircle(const std::vector<RimPoint> &rim, const std::vector<int> &cluster,
                                       const WallPlane &plane, const CameraIntrinsics &K,
-                                      const HoleDetectorParams &params, std::string &why);
+                                      const HoleDetectorParams &params, std::string &why, int &stage);
 
 //! Size of a pixel on the wall near point p (m): the footprint z/f stretched by the wall's slant.
 double wallFootprint(const Eigen::Vector3d &p, const WallPlane &plane, const CameraIntrinsics &K);

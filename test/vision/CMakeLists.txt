@@ -17,3 +17,11 @@ p2pvs_add_test(test_vision
 # Only the tests that hand the detector a pcl::PointCloud need PCL's headers.
 target_include_directories(test_vision SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(test_vision PRIVATE ${PCL_COMMON_LIBRARIES})
+
+# On frames of the project's renderer (src/sim/render), when it is built.
+if(TARGET p2pvs_sim_render)
+  p2pvs_add_test(test_vision_rendered
+    SOURCES test_rendered.cpp
+    LIBS p2pvs_vision_test_support p2pvs_sim_render
+    TIMEOUT 300)
+endif()

@@ -30,6 +30,7 @@ struct HoleDetection {
   vpHomogeneousMatrix cMh;   //!< origin at the centre of the mouth, z_h into the wall; identity when not found
   double radius = 0;         //!< fitted mouth radius (m)
   bool axisFromBore = false; //!< z_h from a cylinder fit on the bore rather than the wall normal
+  std::string boreNote;      //!< why the bore's cylinder was not used, when it was tried
 
   // Quality figures.
   int planeInliers = 0;  //!< wall inliers among the points the plane was fitted on

@@ -23,8 +23,8 @@ struct DepthNoiseModel {
 };
 
 struct HoleDetectorParams {
-  double expectedDiameter = 0.05; //!< m (the project's default hole, REFERENCE.md section 4)
-  double diameterTolerance = 0.2; //!< accepted |d - expected| / expected
+  double expectedDiameter = 0.05;  //!< m (the project's default hole, REFERENCE.md section 4)
+  double diameterTolerance = 0.15; //!< accepted |d - expected| / expected
   DepthNoiseModel noise;
 
   double planeSigmas = 3; //!< wall inlier threshold, in sigma_z at the wall's far depth
