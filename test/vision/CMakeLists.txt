@@ -25,3 +25,11 @@ if(TARGET p2pvs_sim_render)
     LIBS p2pvs_vision_test_support p2pvs_sim_render
     TIMEOUT 300)
 endif()
+
+# `p2pvs detect`, when the app is built.
+if(TARGET p2pvs_app)
+  p2pvs_add_test(test_detect_command
+    SOURCES test_detect_command.cpp
+    LIBS p2pvs_app
+    TIMEOUT 300)
+endif()

@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// `p2pvs detect`: both forms, their JSON, and their errors.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <p2pvs/sim/DepthIo.h>
+#include <p2pvs/sim/SimulatedD435.h>
+
+#include "ConfigNode.h"
+#include "DetectCommand.h"
+#include "KukaPose.h"
+#include "SceneConfig.h"
+
+using namespace p2pvs;
+
+namespace
+{
+
+//! Runs `p2pvs detect ARGS...` in-process: its exit code, and what it printed on stdout.
+int runDetect(std::vector<std::string> args, std::string &out)
+{
+  CLI::App app;
+  addDetectCommand(app);
+  args.insert(args.begin(), "detect");
+  std::vector<const char *> argv{"p2pvs"};
+  for (const std::string &a : args)
+    argv.push_back(a.c_str());
+  std::ostringstream captured;
+  std::streambuf *old = std::cout.rdbuf(captured.rdbuf());
+  int code = 0;
+  try {
+    app.parse(static_cast<int>(argv.size()), argv.data());
+  } catch (const CLI::RuntimeError &e) {
+    code = e.get_exit_code();
+  } catch (...) {
+    std::cout.rdbuf(old);
+    throw;
+  }
+  std::cout.rdbuf(old);
+  out = captured.str();
+  return code;
+}
+
+std::filesystem::path tempDir()
+{
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "p2pvs_test_detect";
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+} // namespace
+
+TEST(DetectCommand, PaperInitialViewFromTheServoConfig)
+{
+  std::string out;
+  ASSERT_EQ(runDetect({"config/paper_experiment.yaml", "--camera-pose", "0.11,0.005,0.9,0,8,27"}, out), 0) << out;
+  const nlohmann::json j = nlohmann::json::parse(out);
+  EXPECT_TRUE(j["found"].get<bool>());
+  EXPECT_EQ(j["cMh"].size(), 6u);
+  EXPECT_LT(j["position_error_mm"].get<double>(), 3.0);
+  EXPECT_LT(j["axis_error_deg"].get<double>(), 1.0);
+  EXPECT_NEAR(j["radius"].get<double>(), 0.025, 0.004);
+  EXPECT_GT(j["ms"].get<double>(), 0.0);
+  EXPECT_NEAR(j["truth"][2].get<double>(), 0.9, 1e-9);
+}
+
+TEST(DetectCommand, RecordedDepthPng)
+{
+  const RenderConfig config = loadRenderConfigFile("config/scene.yaml");
+  SimulatedD435 camera(config.scene, config.d435.camera, config.d435.settings);
+  const vpHomogeneousMatrix cMh = poseFromKukaString("0.05,-0.02,0.7,0,-5,5");
+  const std::string png = (tempDir() / "depth.png").string();
+  writeDepthPng(png, camera.capture(config.wMh * cMh.inverse(), false).depth);
+  std::string out;
+  ASSERT_EQ(runDetect({"--depth", png, "--intrinsics", "424.2,424.2,424,240"}, out), 0) << out;
+  const nlohmann::json j = nlohmann::json::parse(out);
+  ASSERT_TRUE(j["found"].get<bool>());
+  EXPECT_FALSE(j.contains("truth"));
+  const std::vector<double> p = j["cMh"].get<std::vector<double>>();
+  EXPECT_NEAR(p[0], 0.05, 0.003);
+  EXPECT_NEAR(p[1], -0.02, 0.003);
+  EXPECT_NEAR(p[2], 0.7, 0.003);
+}
+
+TEST(DetectCommand, NoHoleInViewIsExitCode1WithAReason)
+{
+  std::string out;
+  // The hole 0.75 m below the optical axis at 0.8 m: out of the 58 degree field, the camera sees plain wall.
+  ASSERT_EQ(runDetect({"config/scene.yaml", "--camera-pose", "0,0.75,0.8,0,0,0"}, out), 1) << out;
+  const nlohmann::json j = nlohmann::json::parse(out);
+  EXPECT_FALSE(j["found"].get<bool>());
+  EXPECT_TRUE(j["cMh"].is_null());
+  EXPECT_NE(j["reason"].get<std::string>(), "");
+}
+
+TEST(DetectCommand, BadInputIsAClearError)
+{
+  std::string out;
+  const std::string notDepth = (tempDir() / "not_depth.png").string();
+  IdealFrame colour;
+  colour.width = 4;
+  colour.height = 2;
+  colour.depth.assign(8, 1.0f);
+  colour.rgb.assign(24, 128);
+  writeColourPng(notDepth, colour);
+  EXPECT_EQ(runDetect({"--depth", notDepth, "--intrinsics", "424.2,424.2,424,240"}, out), 2);
+  EXPECT_EQ(runDetect({"--depth", notDepth, "--intrinsics", "424.2,424.2"}, out), 2);
+  EXPECT_EQ(runDetect({"config/scene.yaml"}, out), 2);                           // neither form
+  EXPECT_EQ(runDetect({"config/scene.yaml", "--camera-pose", "1,2,3"}, out), 2); // not 6 numbers
+  const std::string typo = (tempDir() / "typo.yaml").string();
+  std::ofstream(typo) << "detector:\n  expected_diametre: 0.05\n";
+  EXPECT_THROW(runDetect({typo, "--camera-pose", "0,0,0.6,0,0,0"}, out), ConfigError);
+}
