@@ -24,13 +24,17 @@ void classifyPixels(const Cloud &cloud, const WallPlane &plane, const HoleDetect
                     std::vector<std::uint8_t> &labels)
 {
   labels.assign(cloud.size(), Opening);
+  // Single precision and no temporaries: this runs on every pixel of every frame.
+  const float nx = static_cast<float>(plane.n.x()), ny = static_cast<float>(plane.n.y()),
+              nz = static_cast<float>(plane.n.z()), offset = static_cast<float>(plane.offset);
+  const float k = static_cast<float>(params.openingSigmas * params.noise.sigma(1.0));
+  const float q = static_cast<float>(params.noise.quantisation);
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const pcl::PointXYZ &q = cloud[i];
-    if (!std::isfinite(q.z))
+    const pcl::PointXYZ &p = cloud[i];
+    if (!std::isfinite(p.z))
       continue;
-    const Eigen::Vector3d p(q.x, q.y, q.z);
-    const double d = plane.signedDistance(p);
-    const double threshold = openingThreshold(params, p.z());
+    const float d = nx * p.x + ny * p.y + nz * p.z + offset;
+    const float threshold = k * p.z * p.z + q;
     labels[i] = d > threshold ? Opening : (d < -threshold ? Front : Wall);
   }
 }
@@ -55,24 +59,26 @@ void extractRimPoints(const Cloud &cloud, const std::vector<std::uint8_t> &label
     }
     rim.push_back({p, edge, po - pw, 0.5f * (uw + uo), 0.5f * (vw + vo)});
   };
-  for (int v = 0; v < H; ++v)
+  // Wall = 0 and Opening = 1: a pair is a rim edge when its labels sum to 1 (Front = 2 never does).
+  for (int v = 0; v < H; ++v) {
+    const std::uint8_t *row = labels.data() + static_cast<std::size_t>(v) * W;
+    const std::uint8_t *below = v + 1 < H ? row + W : nullptr;
     for (int u = 0; u < W; ++u) {
-      const std::uint8_t a = labels[static_cast<std::size_t>(v) * W + u];
-      if (u + 1 < W) {
-        const std::uint8_t b = labels[static_cast<std::size_t>(v) * W + u + 1];
-        if (a == Wall && b == Opening)
+      const std::uint8_t a = row[u];
+      if (u + 1 < W && a + row[u + 1] == 1) {
+        if (a == Wall)
           add(u, v, u + 1, v);
-        else if (a == Opening && b == Wall)
+        else
           add(u + 1, v, u, v);
       }
-      if (v + 1 < H) {
-        const std::uint8_t b = labels[static_cast<std::size_t>(v + 1) * W + u];
-        if (a == Wall && b == Opening)
+      if (below && a + below[u] == 1) {
+        if (a == Wall)
           add(u, v, u, v + 1);
-        else if (a == Opening && b == Wall)
+        else
           add(u, v + 1, u, v);
       }
     }
+  }
 }
 
 std::vector<std::vector<int>> clusterRim(const std::vector<RimPoint> &rim, double tolerance, int minSize)
