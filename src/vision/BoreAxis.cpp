@@ -87,8 +87,8 @@ std::optional<BoreAxis> fitBoreAxis(const Cloud &cloud, const std::vector<std::u
   seg.setRadiusLimits(rExpected * (1 - params.diameterTolerance), rExpected * (1 + params.diameterTolerance));
   seg.setAxis(plane.n.cast<float>());
   seg.setEpsAngle(30.0 * M_PI / 180.0);
-  seg.setMaxIterations(500);
-  seg.setProbability(0.999);
+  seg.setMaxIterations(200);
+  seg.setProbability(0.99);
   seg.setInputCloud(side);
   seg.setInputNormals(sideNormals);
   pcl::PointIndices inliers;
