@@ -6,10 +6,10 @@
 namespace p2pvs
 {
 
-HoleDetectorParams loadDetectorParams(const ConfigNode &d)
+HoleDetectorParams loadDetectorParams(const ConfigNode &d, double defaultDiameter)
 {
   HoleDetectorParams p;
-  p.expectedDiameter = d.getDouble("expected_diameter", p.expectedDiameter, Bounds::positive(), "m");
+  p.expectedDiameter = d.getDouble("expected_diameter", defaultDiameter, Bounds::positive(), "m");
   p.diameterTolerance = d.getDouble("diameter_tolerance", p.diameterTolerance, Bounds::range(0.01, 0.9));
   if (d.has("expected_position")) {
     const std::vector<double> e = d.getVector("expected_position", 3, std::nullopt, "[x, y, z] in the camera frame, m");
@@ -31,11 +31,13 @@ DetectConfig loadDetectConfigFile(const std::string &path, std::optional<unsigne
   c.render.wMh = poseFromKuka(poses.getVector("wMh", 6, std::vector<double>{0, 0, 0, 0, 0, 0}, "[x, y, z, a, b, c]"));
   c.render.scene = loadScene(root.childOrEmpty("scene"), c.render.wMh);
   const ConfigNode::Mode camera = root.mode("camera", "d435", {"d435", "ideal"});
-  if (camera.type == "d435" && camera.options)
+  if (camera.type == "d435" && camera.options) {
+    camera.options->getInt("fps", 30, Bounds::positive()); // the servo's frame rate: one frame here
     c.render.d435 = loadD435(*camera.options, seed);
-  else
+  } else
     c.render.d435 = loadD435(ConfigNode::loadString("{}", root.file()), seed);
-  c.detector = loadDetectorParams(root.childOrEmpty("detector"));
+  c.detector = loadDetectorParams(root.childOrEmpty("detector"),
+                                  c.render.scene.holes.empty() ? 0.05 : c.render.scene.holes.front().diameter);
   c.detector.noise.baseline = c.render.d435.settings.baseline;
   c.detector.noise.subpixel = c.render.d435.settings.subpixel;
   c.detector.noise.fx = c.render.d435.camera.intrinsics.get_px();

@@ -17,7 +17,7 @@ namespace p2pvs
   are not this command's business and are left alone): seed, poses.wMh, scene, camera (d435 options; any other
   camera mode, e.g. ideal, renders with the default D435), and the optional `detector` mapping:
     detector:
-      expected_diameter: 0.05     # m
+      expected_diameter: 0.05     # m; by default the diameter of the scene's first hole
       diameter_tolerance: 0.2     # accepted |d - expected| / expected
       expected_position: [x, y, z] # camera frame, m: with two holes in view, the nearest one is taken
       fit_bore_axis: true         # cylinder fit on the bore for holes not drilled along the wall normal
@@ -30,6 +30,6 @@ struct DetectConfig {
 
 DetectConfig loadDetectConfigFile(const std::string &path, std::optional<unsigned int> seed);
 //! Only the detector mapping (for recorded depth images: no scene is needed).
-HoleDetectorParams loadDetectorParams(const ConfigNode &detector);
+HoleDetectorParams loadDetectorParams(const ConfigNode &detector, double defaultDiameter = 0.05);
 
 } // namespace p2pvs

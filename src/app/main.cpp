@@ -9,6 +9,7 @@
 #include "ConfigNode.h"
 #include "DetectCommand.h"
 #include "RenderCommand.h"
+#include "ScanCommand.h"
 #include "ServoCommand.h"
 
 int main(int argc, char **argv)
@@ -19,6 +20,7 @@ int main(int argc, char **argv)
   p2pvs::addCampaignCommands(app);
   p2pvs::addRenderCommand(app);
   p2pvs::addDetectCommand(app);
+  p2pvs::addScanCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError &e) {

@@ -70,6 +70,17 @@ TEST(DetectCommand, PaperInitialViewFromTheServoConfig)
   EXPECT_NEAR(j["truth"][2].get<double>(), 0.9, 1e-9);
 }
 
+TEST(DetectCommand, TheFullChainConfigWithItsD435Options)
+{
+  std::string out;
+  ASSERT_EQ(
+      runDetect({"config/paper_experiment_full.yaml", "--camera-pose", "0.11,0.005,0.9,0,8,27", "--seed", "3"}, out), 0)
+      << out;
+  const nlohmann::json j = nlohmann::json::parse(out);
+  EXPECT_LT(j["position_error_mm"].get<double>(), 3.0);
+  EXPECT_LT(j["axis_error_deg"].get<double>(), 1.0);
+}
+
 TEST(DetectCommand, RecordedDepthPng)
 {
   const RenderConfig config = loadRenderConfigFile("config/scene.yaml");
