@@ -11,6 +11,8 @@ add_library(p2pvs_app STATIC
   CampaignCommand.cpp
   ConvergenceTracker.cpp
   D435HoleSensor.cpp
+  DetectCommand.cpp
+  DetectConfig.cpp
   Kr120Config.cpp
   Kr120Setup.cpp
   KukaPose.cpp
