@@ -7,6 +7,8 @@ function(p2pvs_add_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  # Shared test helpers: #include "support/...".
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()

@@ -2,18 +2,16 @@
 #include "Campaign.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
-#include <mutex>
 #include <random>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include <visp3/core/vpMath.h>
 
+#include "ParallelFor.h"
 #include "RunSetup.h"
 #include "ServoLoop.h"
 
@@ -116,15 +114,8 @@ std::vector<CampaignRow> runCampaignRange(const ServoConfig &servo, const Campai
 {
   const int total = std::max(0, last - first);
   std::vector<CampaignRow> rows(total);
-  std::vector<std::string> errors(total);
-  std::atomic<int> next{0};
-  int done = 0;
-  std::mutex doneMutex;
-  if (threads <= 0)
-    threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min(threads, std::max(1, total));
-  auto worker = [&]() {
-    for (int k = next++; k < total; k = next++) {
+  auto makeWorker = [&]() {
+    return [&](int k) {
       try {
         rows[k] = runCampaignRun(servo, campaign, first + k);
       } catch (const std::exception &e) {
@@ -134,17 +125,9 @@ std::vector<CampaignRow> runCampaignRange(const ServoConfig &servo, const Campai
         rows[k].start = drawStart(campaign, first + k);
         rows[k].status = std::string("error: ") + e.what();
       }
-      std::lock_guard<std::mutex> lock(doneMutex);
-      ++done;
-      if (progress)
-        progress(done, total);
-    }
+    };
   };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t)
-    pool.emplace_back(worker);
-  for (auto &t : pool)
-    t.join();
+  parallelFor(total, threads, makeWorker, progress);
   return rows;
 }
 

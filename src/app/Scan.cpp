@@ -2,18 +2,17 @@
 #include "Scan.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
-#include <mutex>
+#include <memory>
 #include <stdexcept>
-#include <thread>
 
 #include <visp3/core/vpMath.h>
 #include <visp3/core/vpMeterPixelConversion.h>
 
 #include "D435HoleSensor.h"
+#include "ParallelFor.h"
 
 namespace p2pvs
 {
@@ -117,23 +116,20 @@ std::vector<ScanRow> runScan(const ScanConfig &c, const std::function<void(int, 
   const std::vector<Viewpoint> grid = scanGrid(c);
   const int total = static_cast<int>(grid.size());
   std::vector<ScanRow> rows(total);
-  std::atomic<int> next{0};
-  int done = 0;
-  std::mutex m;
   const double diameter = c.render.scene.holes.at(0).diameter;
-  auto worker = [&]() {
+  const vpCameraParameters &k = c.render.d435.camera.intrinsics;
+  const CameraIntrinsics intr{k.get_px(),
+                              k.get_py(),
+                              k.get_u0(),
+                              k.get_v0(),
+                              static_cast<int>(c.render.d435.camera.width),
+                              static_cast<int>(c.render.d435.camera.height)};
+  auto makeWorker = [&]() {
     // One renderer and detector per thread: neither an OSMesa context nor the detector's buffers are shared.
-    SimulatedD435 camera(c.render.scene, c.render.d435.camera, c.render.d435.settings);
-    HoleDetector detector(detectorParamsFor(c.render.scene, c.render.d435));
-    const vpCameraParameters &k = c.render.d435.camera.intrinsics;
-    const CameraIntrinsics intr{k.get_px(),
-                                k.get_py(),
-                                k.get_u0(),
-                                k.get_v0(),
-                                static_cast<int>(c.render.d435.camera.width),
-                                static_cast<int>(c.render.d435.camera.height)};
-    D435Capture cap;
-    for (int i = next++; i < total; i = next++) {
+    auto camera = std::make_shared<SimulatedD435>(c.render.scene, c.render.d435.camera, c.render.d435.settings);
+    auto detector = std::make_shared<HoleDetector>(detectorParamsFor(c.render.scene, c.render.d435));
+    auto cap = std::make_shared<D435Capture>();
+    return [&, camera, detector, cap](int i) {
       ScanRow &row = rows[i];
       row.v = grid[i];
       const vpHomogeneousMatrix cMh = holePoseFromViewpoint(row.v);
@@ -143,9 +139,10 @@ std::vector<ScanRow> runScan(const ScanConfig &c, const std::function<void(int, 
       std::vector<double> pos, axis, ms;
       for (int t = 0; t < c.trials; ++t) {
         // Each trial its own noise: seeded by the viewpoint and the trial, whatever the thread.
-        camera.model().reseed(c.render.d435.settings.seed * 1000003ull + static_cast<unsigned long long>(i) * 1000 + t);
-        camera.capture(wMc, cap, false);
-        const HoleDetection det = detector.detect(cap.depth.mm, intr);
+        camera->model().reseed(c.render.d435.settings.seed * 1000003ull + static_cast<unsigned long long>(i) * 1000 +
+                               t);
+        camera->capture(wMc, *cap, false);
+        const HoleDetection det = detector->detect(cap->depth.mm, intr);
         ms.push_back(det.ms);
         if (!det.found)
           continue;
@@ -162,19 +159,9 @@ std::vector<ScanRow> runScan(const ScanConfig &c, const std::function<void(int, 
       row.axisErrMean = mean(axis);
       row.axisErrP95 = percentile95(axis);
       row.msMean = mean(ms);
-      std::lock_guard<std::mutex> lock(m);
-      ++done;
-      if (progress)
-        progress(done, total);
-    }
+    };
   };
-  int threads = c.threads > 0 ? c.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min(threads, std::max(1, total));
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t)
-    pool.emplace_back(worker);
-  for (auto &t : pool)
-    t.join();
+  parallelFor(total, c.threads, makeWorker, progress);
   return rows;
 }
 

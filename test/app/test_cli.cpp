@@ -8,46 +8,34 @@
 #include <fstream>
 
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
+
+#include "support/CliRunner.h"
 
 namespace fs = std::filesystem;
 
 namespace
 {
 
-struct CliRun {
-  int code;
-  std::string output;
-};
+using p2pvs::test::CliRun;
 
-CliRun p2pvs(const std::string &args)
+CliRun runP2pvs(const std::string &args)
 {
-  const std::string cmd = std::string(P2PVS_EXE) + " " + args + " 2>&1";
-  FILE *pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe))
-    out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return p2pvs::test::runCommand(std::string(P2PVS_EXE) + " " + args);
 }
 
 fs::path tempDir(const std::string &name)
 {
-  const fs::path d = fs::temp_directory_path() / ("p2pvs_test_cli_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return p2pvs::test::tempDir("test_cli", name);
 }
 
 } // namespace
 
 TEST(Cli, HelpListsTheCommandsAndTheirOptions)
 {
-  const CliRun top = p2pvs("--help");
+  const CliRun top = runP2pvs("--help");
   EXPECT_EQ(top.code, 0);
   EXPECT_NE(top.output.find("servo"), std::string::npos) << top.output;
-  const CliRun servo = p2pvs("servo --help");
+  const CliRun servo = runP2pvs("servo --help");
   EXPECT_EQ(servo.code, 0);
   for (const char *opt : {"--out", "--no-plots", "config"})
     EXPECT_NE(servo.output.find(opt), std::string::npos) << servo.output;
@@ -58,7 +46,7 @@ TEST(Cli, ABrokenConfigExitsNonZeroNamingTheFileAndTheKey)
   const fs::path d = tempDir("broken");
   const fs::path cfg = d / "bad.yaml";
   std::ofstream(cfg) << "servo: {tau: -1}\nposes: {initial_cMh: [0, 0, 1, 0, 0, 0], desired_cMh: [0, 0, 1, 0, 0, 0]}\n";
-  const CliRun r = p2pvs("servo " + cfg.string() + " --out " + (d / "out").string());
+  const CliRun r = runP2pvs("servo " + cfg.string() + " --out " + (d / "out").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find(cfg.string()), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("'servo.tau'"), std::string::npos) << r.output;
@@ -67,15 +55,15 @@ TEST(Cli, ABrokenConfigExitsNonZeroNamingTheFileAndTheKey)
 
 TEST(Cli, AMissingConfigOrAMissingOptionIsAUsageError)
 {
-  EXPECT_NE(p2pvs("servo no_such.yaml --out /tmp/x").code, 0);
-  EXPECT_NE(p2pvs("servo config/paper_experiment.yaml").code, 0);
-  EXPECT_NE(p2pvs("").code, 0);
+  EXPECT_NE(runP2pvs("servo no_such.yaml --out /tmp/x").code, 0);
+  EXPECT_NE(runP2pvs("servo config/paper_experiment.yaml").code, 0);
+  EXPECT_NE(runP2pvs("").code, 0);
 }
 
 TEST(Cli, ServoWritesTheLogTheSummaryAndThePlots)
 {
   const fs::path d = tempDir("servo");
-  const CliRun r = p2pvs("servo config/paper_experiment.yaml --out " + d.string());
+  const CliRun r = runP2pvs("servo config/paper_experiment.yaml --out " + d.string());
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char *f : {"log.csv", "summary.json", "errors.png", "translations.png", "rotations.png", "speeds.png"})
     EXPECT_TRUE(fs::exists(d / f)) << f;
@@ -104,11 +92,11 @@ TEST(Cli, CampaignShardsMergeIntoTheFullCampaign)
     out << in.rdbuf() << "\ncampaign: {runs: 6, seed: 77}\n";
   }
   const std::string base = "campaign " + cfg.string() + " --no-plots --threads 1 ";
-  ASSERT_EQ(p2pvs(base + "--out " + (d / "full").string()).code, 0);
-  ASSERT_EQ(p2pvs(base + "--shard 1/2 --out " + (d / "s1").string()).code, 0);
-  ASSERT_EQ(p2pvs(base + "--shard 2/2 --out " + (d / "s2").string()).code, 0);
-  const CliRun m = p2pvs("merge " + cfg.string() + " " + (d / "s1").string() + " " + (d / "s2").string() +
-                         " --no-plots --out " + (d / "merged").string());
+  ASSERT_EQ(runP2pvs(base + "--out " + (d / "full").string()).code, 0);
+  ASSERT_EQ(runP2pvs(base + "--shard 1/2 --out " + (d / "s1").string()).code, 0);
+  ASSERT_EQ(runP2pvs(base + "--shard 2/2 --out " + (d / "s2").string()).code, 0);
+  const CliRun m = runP2pvs("merge " + cfg.string() + " " + (d / "s1").string() + " " + (d / "s2").string() +
+                            " --no-plots --out " + (d / "merged").string());
   ASSERT_EQ(m.code, 0) << m.output;
   auto slurp = [](const fs::path &p) {
     std::ifstream in(p);
@@ -116,10 +104,10 @@ TEST(Cli, CampaignShardsMergeIntoTheFullCampaign)
   };
   EXPECT_EQ(slurp(d / "full" / "runs.csv"), slurp(d / "merged" / "runs.csv"));
   // The same shard twice is refused.
-  EXPECT_NE(p2pvs("merge " + cfg.string() + " " + (d / "s1").string() + " " + (d / "s1").string() + " --out " +
-                  (d / "bad").string())
+  EXPECT_NE(runP2pvs("merge " + cfg.string() + " " + (d / "s1").string() + " " + (d / "s1").string() + " --out " +
+                     (d / "bad").string())
                 .code,
             0);
-  EXPECT_NE(p2pvs(base + "--shard 3/2 --out " + (d / "x").string()).code, 0);
+  EXPECT_NE(runP2pvs(base + "--shard 3/2 --out " + (d / "x").string()).code, 0);
   fs::remove_all(d);
 }

@@ -10,36 +10,24 @@
 
 #include <opencv2/imgcodecs.hpp>
 #include <pcl/io/pcd_io.h>
-#include <sys/wait.h>
+
+#include "support/CliRunner.h"
 
 namespace fs = std::filesystem;
 
 namespace
 {
 
-struct CliRun {
-  int code;
-  std::string output;
-};
+using p2pvs::test::CliRun;
 
-CliRun p2pvs(const std::string &args)
+CliRun runP2pvs(const std::string &args)
 {
-  const std::string cmd = std::string(P2PVS_EXE) + " " + args + " 2>&1";
-  FILE *pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe))
-    out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return p2pvs::test::runCommand(std::string(P2PVS_EXE) + " " + args);
 }
 
 fs::path tempDir(const std::string &name)
 {
-  const fs::path d = fs::temp_directory_path() / ("p2pvs_test_render_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return p2pvs::test::tempDir("test_render", name);
 }
 
 } // namespace
@@ -47,7 +35,7 @@ fs::path tempDir(const std::string &name)
 TEST(RenderCli, ThePapersInitialViewWritesDepthColourPreviewAndCloud)
 {
   const fs::path d = tempDir("paper");
-  const CliRun r = p2pvs("render config/scene.yaml --camera-pose 0.11,0.005,0.9,0,8,27 --out " + d.string());
+  const CliRun r = runP2pvs("render config/scene.yaml --camera-pose 0.11,0.005,0.9,0,8,27 --out " + d.string());
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char *f : {"depth.png", "colour.png", "depth_preview.png", "cloud.pcd"})
     EXPECT_TRUE(fs::exists(d / f)) << f;
@@ -75,7 +63,7 @@ TEST(RenderCli, ThePapersInitialViewWritesDepthColourPreviewAndCloud)
 TEST(RenderCli, HeadOnTheCentrePixelSeesTheBottomOfTheHole)
 {
   const fs::path d = tempDir("headon");
-  const CliRun r = p2pvs("render config/scene.yaml --camera-pose 0,0,0.9,0,0,0 --out " + d.string());
+  const CliRun r = runP2pvs("render config/scene.yaml --camera-pose 0,0,0.9,0,0,0 --out " + d.string());
   ASSERT_EQ(r.code, 0) << r.output;
   const cv::Mat depth = cv::imread((d / "depth.png").string(), cv::IMREAD_ANYDEPTH);
   // Mouth 0.9 m ahead, bottom 0.15 m deeper; noise sigma there is 4.2 mm.
@@ -87,12 +75,12 @@ TEST(RenderCli, HeadOnTheCentrePixelSeesTheBottomOfTheHole)
 TEST(RenderCli, ABadPoseOrConfigExitsWithTwo)
 {
   const fs::path d = tempDir("bad");
-  EXPECT_EQ(p2pvs("render config/scene.yaml --camera-pose 1,2,3 --out " + d.string()).code, 2);
+  EXPECT_EQ(runP2pvs("render config/scene.yaml --camera-pose 1,2,3 --out " + d.string()).code, 2);
   const fs::path cfg = d / "bad.yaml";
   std::ofstream(cfg) << "scene: {hole: {depth: 0.5}}\n";
-  const CliRun r = p2pvs("render " + cfg.string() + " --camera-pose 0,0,0.9,0,0,0 --out " + d.string());
+  const CliRun r = runP2pvs("render " + cfg.string() + " --camera-pose 0,0,0.9,0,0,0 --out " + d.string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("deeper than the wall"), std::string::npos) << r.output;
-  EXPECT_NE(p2pvs("render config/scene.yaml --out " + d.string()).code, 0);
+  EXPECT_NE(runP2pvs("render config/scene.yaml --out " + d.string()).code, 0);
   fs::remove_all(d);
 }

@@ -9,7 +9,8 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
+
+#include "support/CliRunner.h"
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -17,28 +18,16 @@ namespace fs = std::filesystem;
 namespace
 {
 
-struct CliRun {
-  int code;
-  std::string output;
-};
+using p2pvs::test::CliRun;
 
 CliRun run(const std::string &cmd)
 {
-  FILE *pipe = popen((cmd + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe))
-    out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return p2pvs::test::runCommand(cmd);
 }
 
 fs::path tempDir(const std::string &name)
 {
-  const fs::path d = fs::temp_directory_path() / ("p2pvs_test_video_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return p2pvs::test::tempDir("test_video", name);
 }
 
 std::string readFile(const fs::path &p)

@@ -2,4 +2,3 @@
 p2pvs_add_test(test_features
   SOURCES test_feature_point_to_plane.cpp test_beta_saturation.cpp test_point_to_plane_servo.cpp test_acceleration_saturation.cpp
   LIBS p2pvs_features)
-target_include_directories(test_features PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
