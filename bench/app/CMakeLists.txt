@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+add_executable(bench_full_loop bench_full_loop.cpp)
+target_link_libraries(bench_full_loop PRIVATE p2pvs_app)

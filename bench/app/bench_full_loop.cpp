@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The whole loop's real-time factor on the paper's experiment (config/paper_experiment_full.yaml: KR120, D435 at
+// 30 fps, PCL detector), split by stage: render (OSMesa + D435 model), detect, control (feature, vpServo, policy,
+// the loop's own work), dynamics (Simbody), video. Usage: bench_full_loop [CONFIG] [SECONDS] [--video]
+// Prints wall-clock seconds per stage and simulated seconds per wall-clock second, with and without video.
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+
+#include "D435HoleSensor.h"
+#include "RunSetup.h"
+#include "ServoLoop.h"
+#include "video/ServoVideo.h"
+#include "video/VideoRecorder.h"
+
+namespace
+{
+
+// Wall-clock seconds: the detector's own figure is wall-clock, and PCL may use OpenMP threads that a thread's CPU
+// clock would miss. Run it on an idle machine (or under taskset -c 0 for one core).
+double cpuNow()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+//! Times the robot's steps: the dynamics stage.
+class TimedRobot : public p2pvs::Robot
+{
+public:
+  explicit TimedRobot(p2pvs::Robot &inner) : m_inner(inner) {}
+  p2pvs::RobotStepReport step(const vpColVector &twist, double tau) override
+  {
+    const double t0 = cpuNow();
+    p2pvs::RobotStepReport r = m_inner.step(twist, tau);
+    seconds += cpuNow() - t0;
+    return r;
+  }
+  vpHomogeneousMatrix wMt() const override { return m_inner.wMt(); }
+  vpColVector measuredToolTwist() const override { return m_inner.measuredToolTwist(); }
+  std::string name() const override { return m_inner.name(); }
+  double seconds = 0;
+
+private:
+  p2pvs::Robot &m_inner;
+};
+
+//! Times the sensor: render plus detect, the detector's share from its own clock.
+class TimedSensor : public p2pvs::HoleSensor
+{
+public:
+  explicit TimedSensor(p2pvs::D435HoleSensor &inner) : m_inner(inner) {}
+  p2pvs::HoleMeasurement measure(const vpHomogeneousMatrix &wMc, double t) override
+  {
+    const int frames = m_inner.frames();
+    const double t0 = cpuNow();
+    p2pvs::HoleMeasurement m = m_inner.measure(wMc, t);
+    const double dt = cpuNow() - t0;
+    if (m_inner.frames() != frames) {
+      const double detect = 1e-3 * m_inner.lastDetection().ms;
+      detectSeconds += detect;
+      renderSeconds += dt - detect;
+    } else {
+      holdSeconds += dt;
+    }
+    return m;
+  }
+  std::string name() const override { return m_inner.name(); }
+  double renderSeconds = 0, detectSeconds = 0, holdSeconds = 0;
+
+private:
+  p2pvs::D435HoleSensor &m_inner;
+};
+
+struct Stages {
+  double total = 0, render = 0, detect = 0, dynamics = 0, video = 0, simulated = 0;
+};
+
+Stages runOnce(p2pvs::ServoConfig c, bool withVideo)
+{
+  auto robot = p2pvs::makeRobot(c);
+  auto sensor = p2pvs::makeSensor(c);
+  auto *d435 = dynamic_cast<p2pvs::D435HoleSensor *>(sensor.get());
+  if (!d435)
+    throw std::runtime_error("the benchmark needs camera: d435");
+  TimedRobot timedRobot(*robot);
+  TimedSensor timedSensor(*d435);
+  std::unique_ptr<p2pvs::VideoRecorder> video;
+  const std::string videoPath = (std::filesystem::temp_directory_path() / "p2pvs_bench_full_loop.mp4").string();
+  if (withVideo)
+    video = p2pvs::makeServoVideo({videoPath, "1280x720"}, "", c, *robot);
+  p2pvs::ServoLoop loop(c, timedRobot, timedSensor);
+  Stages s;
+  const double t0 = cpuNow();
+  loop.run([&](const p2pvs::CycleRecord &r) {
+    if (video) {
+      const double v0 = cpuNow();
+      video->observe(r, &d435->lastCapture().depth, &d435->camera());
+      s.video += cpuNow() - v0;
+    }
+  });
+  if (video) {
+    const double v0 = cpuNow();
+    video->finish();
+    s.video += cpuNow() - v0;
+    std::filesystem::remove(videoPath);
+  }
+  s.total = cpuNow() - t0;
+  s.render = timedSensor.renderSeconds;
+  s.detect = timedSensor.detectSeconds;
+  s.dynamics = timedRobot.seconds;
+  s.simulated = c.duration;
+  return s;
+}
+
+void print(const char *what, const Stages &s)
+{
+  const double control = s.total - s.render - s.detect - s.dynamics - s.video;
+  std::cout << std::fixed << std::setprecision(3) << what << ": " << s.simulated << " s simulated in " << s.total
+            << " s wall-clock = " << std::setprecision(2) << s.simulated / s.total << "x real time\n"
+            << std::setprecision(3) << "  render " << s.render << " s (" << 100 * s.render / s.total << "%), detect "
+            << s.detect << " s (" << 100 * s.detect / s.total << "%), dynamics " << s.dynamics << " s ("
+            << 100 * s.dynamics / s.total << "%), control and loop " << control << " s (" << 100 * control / s.total
+            << "%), video " << s.video << " s (" << 100 * s.video / s.total << "%)\n";
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+  const std::string config = argc > 1 ? argv[1] : "config/paper_experiment_full.yaml";
+  const double seconds = argc > 2 ? std::atof(argv[2]) : 10.0;
+  const bool alsoVideo = argc > 3 && std::strcmp(argv[3], "--video") == 0;
+  p2pvs::ServoConfig c = p2pvs::loadServoConfigFile(config);
+  c.duration = seconds;
+  if (c.startDelay >= c.duration)
+    c.startDelay = 0.1 * c.duration;
+  print("without video", runOnce(c, false));
+  if (alsoVideo)
+    print("with video (1280x720)", runOnce(c, true));
+  return 0;
+}
