@@ -17,7 +17,10 @@ servo:
   w_max: 40.0                # deg/s, tool rotational speed cap (0.16 deg per cycle)
   saturation:                # the correction policy: "beta" (the paper) or "acceleration" (this file)
     type: acceleration       # vpAccelerationSaturation: speed and acceleration caps, square-root braking law
-    a_max: 1.0               # m/s^2, tool translational acceleration cap (see README: derived from the KR120)
+    # Defaults derived from the KR120 (config/kr120r2500pro.yaml, the R2700-2 proxy accelerations): the slowest main
+    # axis, A2 at 134 deg/s^2 = 2.34 rad/s^2, with a 2.2 m lever to the tool gives 5.1 m/s^2; the slowest wrist axis,
+    # A6, 492 deg/s^2. A fifth of each leaves the joint servo and the camera's latency their margin.
+    a_max: 1.0               # m/s^2, tool translational acceleration cap
     alpha_max: 100.0         # deg/s^2, tool rotational acceleration cap
     gain_t: 10.0             # 1/s, K of the linear zone near the target (K tau <= 1)
     gain_r: 10.0             # 1/s, the same for the rotation
