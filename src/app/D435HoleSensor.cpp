@@ -4,6 +4,13 @@
 namespace p2pvs
 {
 
+CameraIntrinsics intrinsicsOf(const CameraModel &camera)
+{
+  const vpCameraParameters &k = camera.intrinsics;
+  return {
+      k.get_px(), k.get_py(), k.get_u0(), k.get_v0(), static_cast<int>(camera.width), static_cast<int>(camera.height)};
+}
+
 HoleDetectorParams detectorParamsFor(const Scene &scene, const D435Config &d435)
 {
   HoleDetectorParams p;
@@ -19,13 +26,7 @@ D435HoleSensor::D435HoleSensor(const Scene &scene, const D435Config &d435, doubl
                                const HoleDetectorParams &detector)
     : m_camera(d435.camera), m_d435(scene, d435.camera, d435.settings), m_detector(detector), m_period(1.0 / fps)
 {
-  const vpCameraParameters &k = m_camera.intrinsics;
-  m_intrinsics = {k.get_px(),
-                  k.get_py(),
-                  k.get_u0(),
-                  k.get_v0(),
-                  static_cast<int>(m_camera.width),
-                  static_cast<int>(m_camera.height)};
+  m_intrinsics = intrinsicsOf(m_camera);
   m_last.found = false;
   m_last.stamp = -1;
   m_last.reason = "no frame yet";

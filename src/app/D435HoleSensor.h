@@ -49,6 +49,9 @@ private:
   std::function<std::vector<Primitive>(double)> m_moving;
 };
 
+//! The detector's view of a rendered camera's pinhole model.
+CameraIntrinsics intrinsicsOf(const CameraModel &camera);
+
 //! Detector settings for a scene: the expected diameter is that of the scene's first hole.
 HoleDetectorParams detectorParamsFor(const Scene &scene, const D435Config &d435);
 

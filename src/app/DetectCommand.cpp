@@ -12,6 +12,8 @@
 
 #include <p2pvs/sim/DepthIo.h>
 #include <p2pvs/sim/SimulatedD435.h>
+
+#include "D435HoleSensor.h"
 #include <p2pvs/vision/HoleDetector.h>
 
 #include "DetectConfig.h"
@@ -110,14 +112,7 @@ int detectRendered(const DetectOptions &o)
   const vpHomogeneousMatrix wMc = config.render.wMh * cMh.inverse();
   SimulatedD435 camera(config.render.scene, config.render.d435.camera, config.render.d435.settings);
   const D435Capture shot = camera.capture(wMc, false);
-  const CameraModel &cam = config.render.d435.camera;
-  CameraIntrinsics K;
-  K.fx = cam.intrinsics.get_px();
-  K.fy = cam.intrinsics.get_py();
-  K.cx = cam.intrinsics.get_u0();
-  K.cy = cam.intrinsics.get_v0();
-  K.width = static_cast<int>(cam.width);
-  K.height = static_cast<int>(cam.height);
+  const CameraIntrinsics K = intrinsicsOf(config.render.d435.camera);
   HoleDetector detector(config.detector);
   const HoleDetection d = detector.detect(shot.depth.mm, K);
   // The truth is the first hole of the scene (tilt included), seen from where the camera really was.

@@ -117,13 +117,7 @@ std::vector<ScanRow> runScan(const ScanConfig &c, const std::function<void(int, 
   const int total = static_cast<int>(grid.size());
   std::vector<ScanRow> rows(total);
   const double diameter = c.render.scene.holes.at(0).diameter;
-  const vpCameraParameters &k = c.render.d435.camera.intrinsics;
-  const CameraIntrinsics intr{k.get_px(),
-                              k.get_py(),
-                              k.get_u0(),
-                              k.get_v0(),
-                              static_cast<int>(c.render.d435.camera.width),
-                              static_cast<int>(c.render.d435.camera.height)};
+  const CameraIntrinsics intr = intrinsicsOf(c.render.d435.camera);
   auto makeWorker = [&]() {
     // One renderer and detector per thread: neither an OSMesa context nor the detector's buffers are shared.
     auto camera = std::make_shared<SimulatedD435>(c.render.scene, c.render.d435.camera, c.render.d435.settings);
