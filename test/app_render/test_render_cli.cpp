@@ -19,11 +19,7 @@ namespace
 {
 
 using p2pvs::test::CliRun;
-
-CliRun runP2pvs(const std::string &args)
-{
-  return p2pvs::test::runCommand(std::string(P2PVS_EXE) + " " + args);
-}
+using p2pvs::test::runP2pvs;
 
 fs::path tempDir(const std::string &name)
 {

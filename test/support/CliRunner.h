@@ -30,6 +30,14 @@ inline CliRun runCommand(const std::string &cmd)
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
+#ifdef P2PVS_EXE
+//! Runs the p2pvs executable this test was built beside (P2PVS_EXE, set by the test's CMakeLists.txt).
+inline CliRun runP2pvs(const std::string &args)
+{
+  return runCommand(std::string(P2PVS_EXE) + " " + args);
+}
+#endif
+
 //! An empty scratch folder of this test process.
 inline std::filesystem::path tempDir(const std::string &suite, const std::string &name)
 {
