@@ -28,6 +28,8 @@ add_library(p2pvs_app STATIC
   ServoConfig.cpp
   ServoLog.cpp
   ServoLoop.cpp
+  SummaryAccumulator.cpp
+  IdealKinematicLoop.cpp
   Viewpoint.cpp
   video/DepthPanel.cpp
   video/FrameComposer.cpp

@@ -11,6 +11,7 @@
 
 #include <visp3/core/vpMath.h>
 
+#include "IdealKinematicLoop.h"
 #include "ParallelFor.h"
 #include "RunSetup.h"
 #include "ServoLoop.h"
@@ -70,6 +71,24 @@ Viewpoint drawStart(const CampaignConfig &c, int index)
   return v;
 }
 
+namespace
+{
+
+ServoSummary runServoLoop(const ServoConfig &c, const std::function<void(const CycleRecord &)> &onCycle)
+{
+  std::unique_ptr<Robot> robot = makeRobot(c);
+  std::unique_ptr<HoleSensor> sensor = makeSensor(c);
+  ServoLoop loop(c, *robot, *sensor);
+  return loop.run(onCycle);
+}
+
+} // namespace
+
+const char *campaignEngine(const ServoConfig &servo, bool withLog)
+{
+  return !withLog && idealKinematicApplies(servo) ? "ideal_kinematic" : "servo_loop";
+}
+
 CampaignRow runCampaignRun(const ServoConfig &servo, const CampaignConfig &campaign, int index,
                            const std::function<void(const CycleRecord &)> &onCycle, ServoSummary *summary)
 {
@@ -80,22 +99,8 @@ CampaignRow runCampaignRun(const ServoConfig &servo, const CampaignConfig &campa
   ServoConfig c = servo;
   c.seed = row.seed;
   c.initialCMh = holePoseFromViewpoint(row.start);
-  std::unique_ptr<Robot> robot = makeRobot(c);
-  std::unique_ptr<HoleSensor> sensor = makeSensor(c);
-  ServoLoop loop(c, *robot, *sensor);
-  const bool accelerationCapped = c.saturation.type == "acceleration";
-  const double slack = 1 + 1e-9; // rounding, not a tolerance: the policies scale to the caps exactly
-  const ServoSummary s = loop.run([&](const CycleRecord &r) {
-    const double v = std::hypot(r.toolTwist[0], r.toolTwist[1], r.toolTwist[2]);
-    const double w = std::hypot(r.toolTwist[3], r.toolTwist[4], r.toolTwist[5]);
-    bool over = v > c.vMax * slack || w > c.wMax * slack;
-    if (accelerationCapped)
-      over = over || std::hypot(r.toolAcc[0], r.toolAcc[1], r.toolAcc[2]) > c.saturation.aMax * slack ||
-             std::hypot(r.toolAcc[3], r.toolAcc[4], r.toolAcc[5]) > c.saturation.alphaMax * slack;
-    row.limitViolations += over;
-    if (onCycle)
-      onCycle(r);
-  });
+  const bool fast = std::string(campaignEngine(c, static_cast<bool>(onCycle))) == "ideal_kinematic";
+  const ServoSummary s = fast ? runIdealKinematic(c) : runServoLoop(c, onCycle);
   if (summary)
     *summary = s;
   row.status = s.status;
@@ -106,6 +111,7 @@ CampaignRow runCampaignRun(const ServoConfig &servo, const CampaignConfig &campa
   row.maxWNorm = vpMath::deg(s.maxWNorm);
   row.maxAccNorm = s.maxAccNorm;
   row.maxAngAccNorm = vpMath::deg(s.maxAngAccNorm);
+  row.limitViolations = static_cast<int>(s.limitViolations);
   return row;
 }
 
@@ -210,6 +216,7 @@ nlohmann::json summarizeCampaign(const std::vector<CampaignRow> &rows, const Ser
   }
   json j;
   j["runs"] = n;
+  j["engine"] = campaignEngine(servo, false);
   j["converged"] = ok;
   j["success_rate"] = n ? double(ok) / n : 0.0;
   // Wilson score interval: honest at rates of 0 or 1, where the normal approximation collapses to a point.

@@ -49,6 +49,13 @@ struct CampaignRow {
 //! The start of run `index`: drawn from its own seed only.
 Viewpoint drawStart(const CampaignConfig &campaign, int index);
 
+/*!
+  The loop a run goes through: "ideal_kinematic" (IdealKinematicLoop: the ideal camera and the kinematic robot,
+  without per-cycle records) or "servo_loop" (ServoLoop: any camera and robot, and every run that writes a log).
+  The two agree to rounding (test_ideal_kinematic_loop), so a replay with its log gives the campaign's row.
+*/
+const char *campaignEngine(const ServoConfig &servo, bool withLog);
+
 //! Runs one seeded servo run; `onCycle` sees every cycle (a replay writes its log from it).
 CampaignRow runCampaignRun(const ServoConfig &servo, const CampaignConfig &campaign, int index,
                            const std::function<void(const CycleRecord &)> &onCycle = {},

@@ -10,8 +10,8 @@
 #include <p2pvs/features/vpAccelerationSaturation.h>
 #include <p2pvs/features/vpBetaSaturation.h>
 
-#include "ConvergenceTracker.h"
 #include "MeasurementTracker.h"
+#include "SummaryAccumulator.h"
 
 namespace p2pvs
 {
@@ -25,11 +25,6 @@ double maxAbs(const vpColVector &v)
   for (unsigned int i = 0; i < v.size(); ++i)
     m = std::max(m, std::fabs(v[i]));
   return m;
-}
-
-double norm3(const vpColVector &v, unsigned int first)
-{
-  return std::hypot(v[first], v[first + 1], v[first + 2]);
 }
 
 } // namespace
@@ -84,9 +79,8 @@ ServoSummary ServoLoop::run(const std::function<void(const CycleRecord &)> &onCy
   std::unique_ptr<SaturationPolicy> policy = makeSaturationPolicy(c);
   const vpHomogeneousMatrix tMc = c.cMt.inverse();
 
-  ServoSummary sum;
-  sum.tolerance = c.tolerance;
-  ConvergenceTracker conv({0.01, 0.001, 1e-4, c.tolerance}, c.startDelay);
+  SummaryAccumulator stats(c);
+  ServoSummary &sum = stats.summary();
   const long cycles = std::lround(c.duration / c.tau);
 
   CycleRecord rec;
@@ -149,13 +143,6 @@ ServoSummary ServoLoop::run(const std::function<void(const CycleRecord &)> &onCy
       ++sum.cyclesWithoutMeasurement;
     sum.rejectedCorrections += rec.rejected;
 
-    conv.add(rec.t, maxAbs(rec.eTrue));
-    sum.maxVNorm = std::max(sum.maxVNorm, norm3(rec.toolTwist, 0));
-    sum.maxWNorm = std::max(sum.maxWNorm, norm3(rec.toolTwist, 3));
-    sum.maxAccNorm = std::max(sum.maxAccNorm, norm3(rec.toolAcc, 0));
-    sum.maxAngAccNorm = std::max(sum.maxAngAccNorm, norm3(rec.toolAcc, 3));
-    sum.finalErrorMax = maxAbs(rec.eTrue);
-
     rec.robotMessage.clear();
     if (k < cycles && !lastCycle) {
       const RobotStepReport report = m_robot.step(rec.toolTwist, c.tau);
@@ -165,23 +152,13 @@ ServoSummary ServoLoop::run(const std::function<void(const CycleRecord &)> &onCy
     } else {
       rec.measuredTwist = vpColVector(6, 0.0);
     }
-    sum.maxMeasuredVNorm = std::max(sum.maxMeasuredVNorm, norm3(rec.measuredTwist, 0));
-    sum.maxMeasuredWNorm = std::max(sum.maxMeasuredWNorm, norm3(rec.measuredTwist, 3));
-    ++sum.cycles;
+    stats.addCycle(rec.t, maxAbs(rec.eTrue), rec.toolTwist.data, rec.toolAcc.data, rec.measuredTwist.data);
     if (onCycle)
       onCycle(rec);
     if (lastCycle)
       break;
   }
-  for (size_t k = 0; k < 3; ++k)
-    sum.tConvergedAt.push_back({conv.tolerances()[k], conv.timeToStayUnder(k)});
-  sum.tConverged = conv.timeToStayUnder(3);
-  const Alignment a = alignmentError(m_robot.wMt(), m_wMhAt(rec.t), c);
-  sum.finalLateralMm = 1000 * a.lateral;
-  sum.finalDepthMm = 1000 * a.depth;
-  sum.finalAxisDeg = vpMath::deg(a.axis);
-  sum.converged = sum.tConverged.has_value();
-  return sum;
+  return stats.finish(m_robot.wMt(), m_wMhAt(rec.t));
 }
 
 } // namespace p2pvs

@@ -59,7 +59,8 @@ struct ServoSummary {
   unsigned int rejectedCorrections = 0;
   unsigned int cyclesWithoutMeasurement = 0;
   unsigned int outliers = 0;
-  std::string status = "ok"; //!< "ok", or why the run ended early
+  unsigned int limitViolations = 0; //!< cycles whose command was over a speed (or, capped, acceleration) limit
+  std::string status = "ok";        //!< "ok", or why the run ended early
 };
 
 //! The true alignment of the tool against the hole, from the poses: lateral and depth errors (m), axis angle (rad).

@@ -6,6 +6,7 @@ add_library(p2pvs_features
   vpBetaSaturation.cpp
   vpAccelerationSaturation.cpp
   PointToPlaneServo.cpp
+  FixedSizePointToPlaneServo.cpp
 )
 add_library(p2pvs::p2pvs ALIAS p2pvs_features)
 set_target_properties(p2pvs_features PROPERTIES EXPORT_NAME p2pvs OUTPUT_NAME p2pvs)

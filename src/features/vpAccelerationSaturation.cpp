@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include <p2pvs/features/vpAccelerationSaturation.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -38,7 +39,7 @@ vpAccelerationSaturation::vpAccelerationSaturation(double tau, double v_max, dou
 p2pvs::SaturationResult vpAccelerationSaturation::brake()
 {
   p2pvs::SaturationResult r;
-  const vpColVector none(6, 0.0);
+  const double none[6] = {0, 0, 0, 0, 0, 0};
   r.translationCapped = stepPart(none, 0, m_t, 0.0, true);
   r.rotationCapped = stepPart(none, 3, m_r, 0.0, true);
   r.correction = m_twist * m_tau;
@@ -57,14 +58,14 @@ double vpAccelerationSaturation::brakingSpeed(double d, double a, double K, doub
   return std::min(vCap, b);
 }
 
-double vpAccelerationSaturation::gain(const vpColVector &raw, unsigned int first, const Part &p)
+double vpAccelerationSaturation::gain(const double *raw, unsigned int first, const Part &p)
 {
   const double d = std::hypot(raw[first], raw[first + 1], raw[first + 2]);
   // Zero distance puts no constraint on the common gain: its braking speed over distance tends to K.
   return d > 0 ? brakingSpeed(d, p.aMax, p.gain, p.vMax) / d : p.gain;
 }
 
-bool vpAccelerationSaturation::stepPart(const vpColVector &raw, unsigned int first, const Part &p, double lambda,
+bool vpAccelerationSaturation::stepPart(const double *raw, unsigned int first, const Part &p, double lambda,
                                         bool brakeToRest)
 {
   double delta[3];
@@ -86,13 +87,25 @@ p2pvs::SaturationResult vpAccelerationSaturation::apply(const vpColVector &raw)
     throw vpException(vpException::dimensionError, os.str());
   }
   p2pvs::SaturationResult r;
+  r.correction.resize(6);
+  const p2pvs::SaturationFlags f = applyTo(raw.data, r.correction.data);
+  r.rejected = f.rejected;
+  r.translationCapped = f.translationCapped;
+  r.rotationCapped = f.rotationCapped;
+  return r;
+}
+
+p2pvs::SaturationFlags vpAccelerationSaturation::applyTo(const double *raw, double *correction)
+{
+  p2pvs::SaturationFlags f;
   for (unsigned int i = 0; i < 6; ++i)
-    r.rejected = r.rejected || !std::isfinite(raw[i]);
+    f.rejected = f.rejected || !std::isfinite(raw[i]);
   // One gain for both parts, the smaller of the two: the twist stays along -L^+ e, so the error falls along the
   // Gauss-Newton direction as with the beta policy, and each part keeps under its own speed and braking law.
-  const double lambda = r.rejected ? 0.0 : std::min(gain(raw, 0, m_t), gain(raw, 3, m_r));
-  r.translationCapped = stepPart(raw, 0, m_t, lambda, r.rejected);
-  r.rotationCapped = stepPart(raw, 3, m_r, lambda, r.rejected);
-  r.correction = m_twist * m_tau;
-  return r;
+  const double lambda = f.rejected ? 0.0 : std::min(gain(raw, 0, m_t), gain(raw, 3, m_r));
+  f.translationCapped = stepPart(raw, 0, m_t, lambda, f.rejected);
+  f.rotationCapped = stepPart(raw, 3, m_r, lambda, f.rejected);
+  for (unsigned int i = 0; i < 6; ++i)
+    correction[i] = m_twist[i] * m_tau;
+  return f;
 }

@@ -19,7 +19,7 @@ void requirePositive(double value, const char *name)
 }
 
 // Scales the 3-vector starting at `first` by `gain` and brings its norm down to `cap`; returns whether it capped.
-bool scaleAndCap(vpColVector &v, unsigned int first, double gain, double cap)
+bool scaleAndCap(double *v, unsigned int first, double gain, double cap)
 {
   for (unsigned int i = first; i < first + 3; ++i)
     v[i] *= gain;
@@ -53,14 +53,24 @@ p2pvs::SaturationResult vpBetaSaturation::apply(const vpColVector &raw)
     throw vpException(vpException::dimensionError, os.str());
   }
   p2pvs::SaturationResult r;
-  r.correction = vpColVector(6, 0.0);
-  for (unsigned int i = 0; i < 6; ++i)
-    if (!std::isfinite(raw[i])) {
-      r.rejected = true;
-      return r;
-    }
-  r.correction = raw;
-  r.translationCapped = scaleAndCap(r.correction, 0, m_betaP, m_vMax * m_tau);
-  r.rotationCapped = scaleAndCap(r.correction, 3, m_betaR, m_wMax * m_tau);
+  r.correction.resize(6);
+  const p2pvs::SaturationFlags f = applyTo(raw.data, r.correction.data);
+  r.rejected = f.rejected;
+  r.translationCapped = f.translationCapped;
+  r.rotationCapped = f.rotationCapped;
   return r;
+}
+
+p2pvs::SaturationFlags vpBetaSaturation::applyTo(const double *raw, double *correction)
+{
+  p2pvs::SaturationFlags f;
+  for (unsigned int i = 0; i < 6; ++i)
+    f.rejected = f.rejected || !std::isfinite(raw[i]);
+  for (unsigned int i = 0; i < 6; ++i)
+    correction[i] = f.rejected ? 0.0 : raw[i];
+  if (f.rejected)
+    return f;
+  f.translationCapped = scaleAndCap(correction, 0, m_betaP, m_vMax * m_tau);
+  f.rotationCapped = scaleAndCap(correction, 3, m_betaR, m_wMax * m_tau);
+  return f;
 }

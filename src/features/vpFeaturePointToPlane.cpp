@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include <p2pvs/features/vpFeaturePointToPlane.h>
 
+#include <p2pvs/features/PointToPlaneMath.h>
+
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -201,7 +203,7 @@ void vpFeaturePointToPlane::computeS()
 {
   for (unsigned int k = 0; k < dim_s; ++k) {
     const Plane &pl = m_planes[m_pairs[k].second];
-    s[k] = dot3(pl.n, m_cPoints[m_pairs[k].first] - pl.o);
+    s[k] = p2pvs::pointToPlaneDistance(pl.n.data, pl.o.data, m_cPoints[m_pairs[k].first].data);
   }
 }
 
@@ -218,13 +220,8 @@ vpMatrix vpFeaturePointToPlane::interaction(unsigned int select)
   for (unsigned int k = 0; k < dim_s; ++k) {
     if (!(FEATURE_LINE[k] & select))
       continue;
-    const vpColVector &n = m_planes[m_pairs[k].second].n;
-    const vpColVector nxp = cross3(n, m_cPoints[m_pairs[k].first]);
     vpMatrix row(1, 6);
-    for (unsigned int c = 0; c < 3; ++c) {
-      row[0][c] = -n[c];
-      row[0][3 + c] = nxp[c];
-    }
+    p2pvs::pointToPlaneInteractionRow(m_planes[m_pairs[k].second].n.data, m_cPoints[m_pairs[k].first].data, row[0]);
     L.stack(row);
   }
   return L;

@@ -3,10 +3,33 @@
 
 #include <cmath>
 
-#include <visp3/core/vpExponentialMap.h>
-
 namespace p2pvs
 {
+
+void composeTwistExponential(Eigen::Matrix3d &R, Eigen::Vector3d &t, const double *twist, double tau)
+{
+  const Eigen::Vector3d v(twist[0] * tau, twist[1] * tau, twist[2] * tau);
+  const Eigen::Vector3d u(twist[3] * tau, twist[4] * tau, twist[5] * tau);
+  const double th2 = u.squaredNorm(), th = std::sqrt(th2);
+  // sin(th)/th, (1 - cos th)/th^2 and (th - sin th)/th^3; their Taylor series where the quotients lose digits.
+  double a, b, c;
+  if (th < 1e-4) {
+    a = 1 - th2 / 6;
+    b = 0.5 - th2 / 24;
+    c = 1.0 / 6 - th2 / 120;
+  } else {
+    a = std::sin(th) / th;
+    b = (1 - std::cos(th)) / th2;
+    c = (1 - a) / th2;
+  }
+  Eigen::Matrix3d U;
+  U << 0, -u.z(), u.y(), u.z(), 0, -u.x(), -u.y(), u.x(), 0;
+  const Eigen::Matrix3d U2 = U * U;
+  const Eigen::Matrix3d dR = Eigen::Matrix3d::Identity() + a * U + b * U2;
+  const Eigen::Vector3d dt = v + b * (U * v) + c * (U2 * v);
+  t += R * dt;
+  R = R * dR;
+}
 
 KinematicRobot::KinematicRobot(const vpHomogeneousMatrix &wMt0) : m_wMt(wMt0), m_lastTwist(6, 0.0) {}
 
@@ -21,7 +44,19 @@ RobotStepReport KinematicRobot::step(const vpColVector &toolTwist, double tau)
     m_lastTwist = vpColVector(6, 0.0);
     return {false, "non-finite tool twist or cycle time", 0.0};
   }
-  m_wMt = m_wMt * vpExponentialMap::direct(toolTwist, tau);
+  Eigen::Matrix3d R;
+  Eigen::Vector3d t;
+  for (unsigned int r = 0; r < 3; ++r) {
+    for (unsigned int c = 0; c < 3; ++c)
+      R(r, c) = m_wMt[r][c];
+    t(r) = m_wMt[r][3];
+  }
+  composeTwistExponential(R, t, toolTwist.data, tau);
+  for (unsigned int r = 0; r < 3; ++r) {
+    for (unsigned int c = 0; c < 3; ++c)
+      m_wMt[r][c] = R(r, c);
+    m_wMt[r][3] = t(r);
+  }
   m_lastTwist = toolTwist;
   return report;
 }

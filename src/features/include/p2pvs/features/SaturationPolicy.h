@@ -14,6 +14,13 @@ struct SaturationResult {
   bool rotationCapped = false;    //!< the rotational norm was brought down to its cap
 };
 
+//! SaturationResult without the vector: what applyTo() reports beside the correction it writes.
+struct SaturationFlags {
+  bool rejected = false;
+  bool translationCapped = false;
+  bool rotationCapped = false;
+};
+
 /*!
   Turns the raw correction of a visual servo, c = -L^+ e (what vpServo::computeControlLaw() returns with
   lambda = 1, a 6-vector (translation, rotation) of the controlled frame in m and rad), into the correction sent
@@ -26,6 +33,21 @@ public:
   virtual ~SaturationPolicy() = default;
 
   virtual SaturationResult apply(const vpColVector &raw) = 0;
+  /*!
+    The same as apply() on plain arrays of 6 (raw in, correction out; they may not alias), for loops that run
+    millions of cycles (campaigns): the policies of this library override it without a heap allocation. The
+    default goes through apply().
+  */
+  virtual SaturationFlags applyTo(const double *raw, double *correction)
+  {
+    vpColVector r(6);
+    for (unsigned int i = 0; i < 6; ++i)
+      r[i] = raw[i];
+    const SaturationResult out = apply(r);
+    for (unsigned int i = 0; i < 6; ++i)
+      correction[i] = out.correction[i];
+    return {out.rejected, out.translationCapped, out.rotationCapped};
+  }
   //! The correction for a cycle without a measurement: zero by default (stop), or a deceleration within limits.
   virtual SaturationResult brake()
   {

@@ -42,6 +42,7 @@ public:
                            double gain_r = 10.0);
 
   p2pvs::SaturationResult apply(const vpColVector &raw) override;
+  p2pvs::SaturationFlags applyTo(const double *raw, double *correction) override;
   //! Decelerates towards rest within the acceleration caps.
   p2pvs::SaturationResult brake() override;
   void reset() override;
@@ -59,9 +60,9 @@ private:
     double vMax, aMax, gain;
   };
   //! v*(d) / d for the part of raw starting at `first`: the proportional gain this part allows (1/s).
-  static double gain(const vpColVector &raw, unsigned int first, const Part &part);
+  static double gain(const double *raw, unsigned int first, const Part &part);
   //! Moves m_twist[first..first+2] towards lambda raw (or rest), by at most aMax tau; returns whether that bound.
-  bool stepPart(const vpColVector &raw, unsigned int first, const Part &part, double lambda, bool brakeToRest);
+  bool stepPart(const double *raw, unsigned int first, const Part &part, double lambda, bool brakeToRest);
 
   double m_tau;
   Part m_t, m_r;

@@ -35,6 +35,7 @@ public:
   vpBetaSaturation(double tau, double v_max, double w_max, double beta_p, double beta_r);
 
   p2pvs::SaturationResult apply(const vpColVector &raw) override;
+  p2pvs::SaturationFlags applyTo(const double *raw, double *correction) override;
   double tau() const override { return m_tau; }
 
   double vMax() const { return m_vMax; }

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "IdealKinematicLoop.h"
+
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include <p2pvs/features/FixedSizePointToPlaneServo.h>
+#include <p2pvs/sim/KinematicRobot.h>
+
+#include "SummaryAccumulator.h"
+
+namespace p2pvs
+{
+
+namespace
+{
+
+struct Pose {
+  Eigen::Matrix3d R;
+  Eigen::Vector3d t;
+};
+
+Pose toPose(const vpHomogeneousMatrix &M)
+{
+  Pose p;
+  for (unsigned int r = 0; r < 3; ++r) {
+    for (unsigned int c = 0; c < 3; ++c)
+      p.R(r, c) = M[r][c];
+    p.t(r) = M[r][3];
+  }
+  return p;
+}
+
+vpHomogeneousMatrix toHomogeneous(const Pose &p)
+{
+  vpHomogeneousMatrix M;
+  for (unsigned int r = 0; r < 3; ++r) {
+    for (unsigned int c = 0; c < 3; ++c)
+      M[r][c] = p.R(r, c);
+    M[r][3] = p.t(r);
+  }
+  return M;
+}
+
+} // namespace
+
+bool idealKinematicApplies(const ServoConfig &c)
+{
+  return c.camera == "ideal" && c.robot == "kinematic";
+}
+
+ServoSummary runIdealKinematic(const ServoConfig &c)
+{
+  if (!idealKinematicApplies(c))
+    throw ConfigError(c.file + ": key 'camera' / 'robot': the fast loop needs camera: ideal and robot: kinematic");
+  FixedSizePointToPlaneServo servo(c.form, c.cMt, c.desiredCMh, c.axisLength);
+  std::unique_ptr<SaturationPolicy> policy = makeSaturationPolicy(c);
+  SummaryAccumulator stats(c);
+  ServoSummary &sum = stats.summary();
+
+  Pose wMt = toPose(ServoLoop::initialWMt(c));
+  // cMh = cMt tMw wMh: the tool's pose is all that changes; the hole and the camera's mount are fixed.
+  const Pose cMt = toPose(c.cMt), wMh = toPose(c.wMh);
+  const long cycles = std::lround(c.duration / c.tau);
+  double twist[6] = {0, 0, 0, 0, 0, 0}, previous[6] = {0, 0, 0, 0, 0, 0}, acc[6], correction[6];
+  const double rest[6] = {0, 0, 0, 0, 0, 0};
+  for (long k = 0; k <= cycles; ++k) {
+    const double t = k * c.tau;
+    const Eigen::Matrix3d tRh = wMt.R.transpose() * wMh.R;
+    const Eigen::Vector3d tth = wMt.R.transpose() * (wMh.t - wMt.t);
+    const FixedSizePointToPlaneServo::Vector6 &raw = servo.rawToolCorrection(cMt.R * tRh, cMt.R * tth + cMt.t);
+    const double maxAbsError = servo.error().cwiseAbs().maxCoeff();
+
+    if (t >= c.startDelay - 1e-9) {
+      const SaturationFlags f = policy->applyTo(raw.data(), correction);
+      sum.rejectedCorrections += f.rejected;
+      for (int i = 0; i < 6; ++i)
+        twist[i] = correction[i] / c.tau;
+    }
+    for (int i = 0; i < 6; ++i) {
+      acc[i] = (twist[i] - previous[i]) / c.tau;
+      previous[i] = twist[i];
+    }
+    // The kinematic robot makes exactly the twist it is given, for every cycle but the last.
+    const bool moves = k < cycles;
+    stats.addCycle(t, maxAbsError, twist, acc, moves ? twist : rest);
+    if (moves)
+      composeTwistExponential(wMt.R, wMt.t, twist, c.tau);
+  }
+  return stats.finish(toHomogeneous(wMt), c.wMh);
+}
+
+} // namespace p2pvs

@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <Eigen/Core>
+
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+#include <p2pvs/features/PointToPlaneServo.h>
+
+namespace p2pvs
+{
+
+/*!
+  The paper's task of PointToPlaneServo (two points, three planes, five distances) on fixed-size Eigen types, with
+  no heap allocation: for the millions of cycles of a campaign, where vpServo's general matrices cost more than the
+  whole rest of a cycle (bench/features/bench_servo_cycle).
+
+  It gives the same raw correction \f$ \mathbf{c} = -\mathbf{J}^+ \mathbf{e} \f$ as PointToPlaneServo in each
+  ControlForm (test_fixed_size_servo checks it against vpServo on random poses): the distances and interaction rows
+  come from PointToPlaneMath.h, as vpFeaturePointToPlane's do. Where \f$ \mathbf{J} \f$ has full row rank,
+  \f$ \mathbf{J}^+ = \mathbf{J}^\top (\mathbf{J}\mathbf{J}^\top)^{-1} \f$ by a Cholesky factorisation of the 5x5
+  \f$ \mathbf{J}\mathbf{J}^\top \f$ (the locked-roll form: an LU of its square J); when that is ill-conditioned it
+  falls back to an SVD that drops the singular values under ViSP's threshold, as vpMatrix::pseudoInverse() does.
+*/
+class FixedSizePointToPlaneServo
+{
+public:
+  using Vector5 = Eigen::Matrix<double, 5, 1>;
+  using Vector6 = Eigen::Matrix<double, 6, 1>;
+  using Matrix56 = Eigen::Matrix<double, 5, 6>;
+
+  FixedSizePointToPlaneServo(ControlForm form, const vpHomogeneousMatrix &cMt, const vpHomogeneousMatrix &cdMh,
+                             double axisLength = 0.1);
+
+  /*!
+    Raw correction of the tool frame (m, rad; tool frame) for the hole pose cMh = (R, t), as
+    PointToPlaneServo::rawToolCorrection(). A pose with a non-finite entry gives a non-finite correction, which the
+    saturation policies reject. The pose is not checked for rigidity: callers give poses they composed themselves.
+  */
+  const Vector6 &rawToolCorrection(const Eigen::Matrix3d &cRh, const Eigen::Vector3d &cth);
+
+  //! e = s - s* = s at the last rawToolCorrection() (m), in vpFeaturePointToPlane's order e11, e12, e21, e22, e13.
+  const Vector5 &error() const { return m_e; }
+  //! The interaction matrix L (camera frame) at the last rawToolCorrection().
+  const Matrix56 &interaction() const { return m_L; }
+
+private:
+  ControlForm m_form;
+  double m_axisLength;
+  Eigen::Matrix3d m_planeNormals; //!< column j: the normal of plane j (the desired hole frame's axis j)
+  Eigen::Vector3d m_planeOrigin;  //!< the three planes meet at the desired hole position
+  Eigen::Matrix<double, 6, 6> m_cVt, m_tVc;
+  Matrix56 m_L;
+  Vector5 m_e;
+  Vector6 m_c;
+};
+
+} // namespace p2pvs
