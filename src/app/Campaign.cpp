@@ -205,14 +205,22 @@ nlohmann::json summarizeCampaign(const std::vector<CampaignRow> &rows, const Ser
 {
   using nlohmann::json;
   const int n = static_cast<int>(rows.size());
-  int ok = 0, violations = 0, errors = 0;
-  std::vector<double> times;
+  int ok = 0, violations = 0, errors = 0, under1mm = 0;
+  std::vector<double> times, finals;
+  json statuses = json::object();
   for (const CampaignRow &r : rows) {
     ok += r.converged;
     violations += r.limitViolations;
-    errors += r.status.rfind("error", 0) == 0;
+    const bool error = r.status.rfind("error", 0) == 0;
+    errors += error;
+    const std::string status = error ? "error" : r.status;
+    statuses[status] = statuses.value(status, 0) + 1;
     if (r.tConverged)
       times.push_back(*r.tConverged);
+    if (!error) {
+      finals.push_back(r.finalErrorMax);
+      under1mm += r.finalErrorMax < 1e-3;
+    }
   }
   json j;
   j["runs"] = n;
@@ -224,16 +232,22 @@ nlohmann::json summarizeCampaign(const std::vector<CampaignRow> &rows, const Ser
   const double denom = 1 + z * z / n, centre = (p + z * z / (2.0 * n)) / denom;
   const double half = n ? z * std::sqrt(p * (1 - p) / n + z * z / (4.0 * n * n)) / denom : 0.5;
   j["success_rate_ci95"] = {std::max(0.0, centre - half), std::min(1.0, centre + half)};
-  std::sort(times.begin(), times.end());
-  auto percentile = [&times](double q) {
-    if (times.empty())
-      return json(nullptr);
-    const double pos = q * (times.size() - 1);
-    const size_t lo = static_cast<size_t>(std::floor(pos)), hi = std::min(times.size() - 1, lo + 1);
-    return json(times[lo] + (pos - lo) * (times[hi] - times[lo]));
+  auto percentiles = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    auto at = [&v](double q) {
+      if (v.empty())
+        return json(nullptr);
+      const double pos = q * (v.size() - 1);
+      const size_t lo = static_cast<size_t>(std::floor(pos)), hi = std::min(v.size() - 1, lo + 1);
+      return json(v[lo] + (pos - lo) * (v[hi] - v[lo]));
+    };
+    return json{{"p50", at(0.5)}, {"p90", at(0.9)}, {"p95", at(0.95)}, {"max", at(1.0)}};
   };
-  j["t_converged_percentiles"] = {
-      {"p50", percentile(0.5)}, {"p90", percentile(0.9)}, {"p95", percentile(0.95)}, {"max", percentile(1.0)}};
+  j["t_converged_percentiles"] = percentiles(times);
+  // How far the runs that did not converge in time still were: the true max|e| at the end (m).
+  j["final_error_max_percentiles"] = percentiles(finals);
+  j["final_error_under_1mm"] = under1mm;
+  j["statuses"] = statuses;
   j["limit_violations"] = violations;
   j["setup_errors"] = errors;
   // Worst first: not converged, then slowest; each with its seed so it can be replayed alone.

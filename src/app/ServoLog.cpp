@@ -96,6 +96,7 @@ void writeSummaryJson(const std::string &path, const ServoSummary &s, const Serv
                 {"angacc", "deg/s^2"}};
   j["cycles"] = s.cycles;
   j["rejected_corrections"] = s.rejectedCorrections;
+  j["limit_violations"] = s.limitViolations;
   j["cycles_without_measurement"] = s.cyclesWithoutMeasurement;
   j["outliers_rejected"] = s.outliers;
   j["form"] = toString(c.form);
