@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Per-cycle cost of the point-to-plane servo (buildFrom + interaction + control law + saturation) through vpServo,
-// beside ViSP's canonical PBVS cycle (vpFeatureTranslation + vpFeatureThetaU, CURRENT) and the direct 5x5 form.
+// beside ViSP's canonical PBVS cycle (vpFeatureTranslation + vpFeatureThetaU, CURRENT), the direct 5x5 form and
+// the fixed-size, allocation-free path of the campaigns (FixedSizePointToPlaneServo + applyTo).
 // Prints Google Benchmark's table, then each time as a ratio of the PBVS baseline measured in the same run.
 #include <benchmark/benchmark.h>
 
@@ -15,6 +16,7 @@
 #include <visp3/visual_features/vpFeatureTranslation.h>
 #include <visp3/vs/vpServo.h>
 
+#include <p2pvs/features/FixedSizePointToPlaneServo.h>
 #include <p2pvs/features/PointToPlaneServo.h>
 #include <p2pvs/features/vpBetaSaturation.h>
 
@@ -62,6 +64,29 @@ void BM_PointToPlane_direct_5x5(benchmark::State &state)
   runPointToPlane(state, p2pvs::ControlForm::LockedRoll5x5);
 }
 
+// The same cycle on fixed-size types without allocation: FixedSizePointToPlaneServo and SaturationPolicy::applyTo().
+void BM_PointToPlane_fixed_size_5x6(benchmark::State &state)
+{
+  const std::vector<vpHomogeneousMatrix> ring = poses();
+  std::vector<Eigen::Matrix3d> R(ring.size());
+  std::vector<Eigen::Vector3d> t(ring.size());
+  for (size_t k = 0; k < ring.size(); ++k)
+    for (unsigned int r = 0; r < 3; ++r) {
+      for (unsigned int c = 0; c < 3; ++c)
+        R[k](r, c) = ring[k][r][c];
+      t[k](r) = ring[k][r][3];
+    }
+  p2pvs::FixedSizePointToPlaneServo servo(p2pvs::ControlForm::PseudoInverseTool, kCMt, kCdMh);
+  vpBetaSaturation beta = paperPolicy();
+  double correction[6];
+  size_t i = 0;
+  for (auto _ : state) {
+    const size_t k = i++ % ring.size();
+    beta.applyTo(servo.rawToolCorrection(R[k], t[k]).data(), correction);
+    benchmark::DoNotOptimize(correction);
+  }
+}
+
 // ViSP's canonical position-based servo on the same poses: s = (c*tc, theta u of c*Rc), CURRENT, pseudo-inverse.
 void BM_PBVS_baseline(benchmark::State &state)
 {
@@ -88,6 +113,7 @@ void BM_PBVS_baseline(benchmark::State &state)
 BENCHMARK(BM_PBVS_baseline);
 BENCHMARK(BM_PointToPlane_vpServo_5x6);
 BENCHMARK(BM_PointToPlane_direct_5x5);
+BENCHMARK(BM_PointToPlane_fixed_size_5x6);
 
 //! Keeps each benchmark's time per iteration to print the ratios after the table.
 class RatioReporter : public benchmark::ConsoleReporter
