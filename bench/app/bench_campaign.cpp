@@ -14,6 +14,8 @@
 
 #include <Eigen/Core>
 
+#include <visp3/core/vpEigenConversion.h>
+
 #include <p2pvs/features/FixedSizePointToPlaneServo.h>
 #include <p2pvs/features/PointToPlaneServo.h>
 #include <p2pvs/sim/HoleSensor.h>
@@ -79,11 +81,10 @@ int main(int argc, char **argv)
       for (unsigned int k = 0; k < 6; ++k)
         p[k] = a[k] * (1 - s) + b[k] * s;
       cMh[i] = vpHomogeneousMatrix(vpPoseVector(p[0], p[1], p[2], p[3], p[4], p[5]));
-      for (unsigned int r = 0; r < 3; ++r) {
-        for (unsigned int c = 0; c < 3; ++c)
-          R[i](r, c) = cMh[i][r][c];
-        t[i](r) = cMh[i][r][3];
-      }
+      Eigen::Matrix4d M;
+      vp::visp2eigen(cMh[i], M);
+      R[i] = M.topLeftCorner<3, 3>();
+      t[i] = M.topRightCorner<3, 1>();
     }
     p2pvs::PointToPlaneServo vpServoPath(servo.form, servo.cMt, servo.desiredCMh, servo.axisLength);
     p2pvs::FixedSizePointToPlaneServo fixedPath(servo.form, servo.cMt, servo.desiredCMh, servo.axisLength);

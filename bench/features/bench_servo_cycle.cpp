@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include <visp3/core/vpEigenConversion.h>
 #include <visp3/core/vpMath.h>
 #include <visp3/visual_features/vpFeatureThetaU.h>
 #include <visp3/visual_features/vpFeatureTranslation.h>
@@ -70,12 +71,12 @@ void BM_PointToPlane_fixed_size_5x6(benchmark::State &state)
   const std::vector<vpHomogeneousMatrix> ring = poses();
   std::vector<Eigen::Matrix3d> R(ring.size());
   std::vector<Eigen::Vector3d> t(ring.size());
-  for (size_t k = 0; k < ring.size(); ++k)
-    for (unsigned int r = 0; r < 3; ++r) {
-      for (unsigned int c = 0; c < 3; ++c)
-        R[k](r, c) = ring[k][r][c];
-      t[k](r) = ring[k][r][3];
-    }
+  for (size_t k = 0; k < ring.size(); ++k) {
+    Eigen::Matrix4d M;
+    vp::visp2eigen(ring[k], M);
+    R[k] = M.topLeftCorner<3, 3>();
+    t[k] = M.topRightCorner<3, 1>();
+  }
   p2pvs::FixedSizePointToPlaneServo servo(p2pvs::ControlForm::PseudoInverseTool, kCMt, kCdMh);
   vpBetaSaturation beta = paperPolicy();
   double correction[6];

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include <visp3/core/vpEigenConversion.h>
+
 #include <p2pvs/features/FixedSizePointToPlaneServo.h>
 #include <p2pvs/sim/KinematicRobot.h>
 
@@ -23,23 +25,18 @@ struct Pose {
 
 Pose toPose(const vpHomogeneousMatrix &M)
 {
-  Pose p;
-  for (unsigned int r = 0; r < 3; ++r) {
-    for (unsigned int c = 0; c < 3; ++c)
-      p.R(r, c) = M[r][c];
-    p.t(r) = M[r][3];
-  }
-  return p;
+  Eigen::Matrix4d E;
+  vp::visp2eigen(M, E);
+  return {E.topLeftCorner<3, 3>(), E.topRightCorner<3, 1>()};
 }
 
 vpHomogeneousMatrix toHomogeneous(const Pose &p)
 {
+  Eigen::MatrixXd E = Eigen::MatrixXd::Identity(4, 4);
+  E.topLeftCorner<3, 3>() = p.R;
+  E.topRightCorner<3, 1>() = p.t;
   vpHomogeneousMatrix M;
-  for (unsigned int r = 0; r < 3; ++r) {
-    for (unsigned int c = 0; c < 3; ++c)
-      M[r][c] = p.R(r, c);
-    M[r][3] = p.t(r);
-  }
+  vp::eigen2visp(E, M);
   return M;
 }
 

@@ -3,6 +3,7 @@
 # Depends on ViSP (and Eigen through it) only. This is the library installed as p2pvs::p2pvs.
 add_library(p2pvs_features
   vpFeaturePointToPlane.cpp
+  SaturationPolicy.cpp
   vpBetaSaturation.cpp
   vpAccelerationSaturation.cpp
   PointToPlaneServo.cpp

@@ -81,18 +81,7 @@ bool vpAccelerationSaturation::stepPart(const double *raw, unsigned int first, c
 
 p2pvs::SaturationResult vpAccelerationSaturation::apply(const vpColVector &raw)
 {
-  if (raw.size() != 6) {
-    std::ostringstream os;
-    os << "vpAccelerationSaturation: the raw correction must be a 6-vector, got size " << raw.size();
-    throw vpException(vpException::dimensionError, os.str());
-  }
-  p2pvs::SaturationResult r;
-  r.correction.resize(6);
-  const p2pvs::SaturationFlags f = applyTo(raw.data, r.correction.data);
-  r.rejected = f.rejected;
-  r.translationCapped = f.translationCapped;
-  r.rotationCapped = f.rotationCapped;
-  return r;
+  return applyThroughArrays(raw, "vpAccelerationSaturation");
 }
 
 p2pvs::SaturationFlags vpAccelerationSaturation::applyTo(const double *raw, double *correction)

@@ -47,18 +47,7 @@ vpBetaSaturation::vpBetaSaturation(double tau, double v_max, double w_max, doubl
 
 p2pvs::SaturationResult vpBetaSaturation::apply(const vpColVector &raw)
 {
-  if (raw.size() != 6) {
-    std::ostringstream os;
-    os << "vpBetaSaturation: the raw correction must be a 6-vector (translation, rotation), got size " << raw.size();
-    throw vpException(vpException::dimensionError, os.str());
-  }
-  p2pvs::SaturationResult r;
-  r.correction.resize(6);
-  const p2pvs::SaturationFlags f = applyTo(raw.data, r.correction.data);
-  r.rejected = f.rejected;
-  r.translationCapped = f.translationCapped;
-  r.rotationCapped = f.rotationCapped;
-  return r;
+  return applyThroughArrays(raw, "vpBetaSaturation");
 }
 
 p2pvs::SaturationFlags vpBetaSaturation::applyTo(const double *raw, double *correction)

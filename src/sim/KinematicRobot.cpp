@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include <visp3/core/vpEigenConversion.h>
+
 namespace p2pvs
 {
 
@@ -44,19 +46,14 @@ RobotStepReport KinematicRobot::step(const vpColVector &toolTwist, double tau)
     m_lastTwist = vpColVector(6, 0.0);
     return {false, "non-finite tool twist or cycle time", 0.0};
   }
-  Eigen::Matrix3d R;
-  Eigen::Vector3d t;
-  for (unsigned int r = 0; r < 3; ++r) {
-    for (unsigned int c = 0; c < 3; ++c)
-      R(r, c) = m_wMt[r][c];
-    t(r) = m_wMt[r][3];
-  }
+  Eigen::Matrix4d M;
+  vp::visp2eigen(m_wMt, M);
+  Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
+  Eigen::Vector3d t = M.topRightCorner<3, 1>();
   composeTwistExponential(R, t, toolTwist.data, tau);
-  for (unsigned int r = 0; r < 3; ++r) {
-    for (unsigned int c = 0; c < 3; ++c)
-      m_wMt[r][c] = R(r, c);
-    m_wMt[r][3] = t(r);
-  }
+  M.topLeftCorner<3, 3>() = R;
+  M.topRightCorner<3, 1>() = t;
+  vp::eigen2visp(Eigen::MatrixXd(M), m_wMt);
   m_lastTwist = toolTwist;
   return report;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include <visp3/core/vpEigenConversion.h>
 #include <visp3/core/vpExponentialMap.h>
 #include <visp3/core/vpMath.h>
 
@@ -74,13 +75,10 @@ TEST(ComposeTwistExponential, IsVpExponentialMapDirect)
     const double tau = 0.004 * (1 + (i % 7));
     const vpHomogeneousMatrix start(g(rng), g(rng), g(rng), g(rng), g(rng), g(rng));
     const vpHomogeneousMatrix expected = start * vpExponentialMap::direct(twist, tau);
-    Eigen::Matrix3d R;
-    Eigen::Vector3d t;
-    for (unsigned int r = 0; r < 3; ++r) {
-      for (unsigned int c = 0; c < 3; ++c)
-        R(r, c) = start[r][c];
-      t(r) = start[r][3];
-    }
+    Eigen::Matrix4d M;
+    vp::visp2eigen(start, M);
+    Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
+    Eigen::Vector3d t = M.topRightCorner<3, 1>();
     p2pvs::composeTwistExponential(R, t, twist.data, tau);
     for (unsigned int r = 0; r < 3; ++r) {
       for (unsigned int c = 0; c < 3; ++c)

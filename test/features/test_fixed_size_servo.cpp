@@ -7,6 +7,8 @@
 #include <limits>
 #include <random>
 
+#include <visp3/core/vpEigenConversion.h>
+
 #include <p2pvs/features/FixedSizePointToPlaneServo.h>
 #include <p2pvs/features/PointToPlaneServo.h>
 #include <p2pvs/features/vpAccelerationSaturation.h>
@@ -27,11 +29,9 @@ const ControlForm kForms[] = {ControlForm::PseudoInverseTool, ControlForm::Pseud
 
 Eigen::Matrix3d rotationOf(const vpHomogeneousMatrix &M)
 {
-  Eigen::Matrix3d R;
-  for (unsigned int r = 0; r < 3; ++r)
-    for (unsigned int c = 0; c < 3; ++c)
-      R(r, c) = M[r][c];
-  return R;
+  Eigen::Matrix4d E;
+  vp::visp2eigen(M, E);
+  return E.topLeftCorner<3, 3>();
 }
 
 Eigen::Vector3d translationOf(const vpHomogeneousMatrix &M)

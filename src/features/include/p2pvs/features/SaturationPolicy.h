@@ -60,6 +60,14 @@ public:
   virtual void hold(const vpColVector &twist) { (void)twist; }
   virtual double tau() const = 0;
 
+protected:
+  /*!
+    apply() for a policy whose arithmetic is its applyTo(): checks that raw is a 6-vector (else
+    vpException::dimensionError naming `policy`) and packs the arrays' result.
+  */
+  SaturationResult applyThroughArrays(const vpColVector &raw, const char *policy);
+
+public:
   //! The per-cycle correction (m, rad).
   vpColVector correction(const vpColVector &raw) { return apply(raw).correction; }
   //! The correction divided by tau: the twist to hold for the cycle (m/s, rad/s).
