@@ -18,6 +18,11 @@ scan:
 poses:
   wMh: [0, 0, 0, 0, 0, 0]  # the hole in the world frame; the scene is built around it
 
+# reach:                  # optional: mark the viewpoints the KR120 cannot put the camera at (IK inside the joint
+#   robot: kr120r2500pro.yaml  #   limits; scan.csv column `reachable`, a square on scan.png). The robot file is
+#   cMt: [0, 0.15, 0, 0, 0, 0] #   relative to this file; cMt: the tool in the camera frame. Place the hole where
+#                              #   the robot can work, e.g. poses.wMh: [2.4, 0, 0.6, -90, 0, -90] (its experiment).
+
 scene: {}                  # the wall, the hole (50 mm x 150 mm), the floor and a post: see config/scene.yaml
 camera:
   type: d435               # options as in config/scene.yaml (resolution, range, noise, ...)

@@ -28,6 +28,10 @@ def main():
                             s=180, edgecolors="k")
             out_of_view = m & (s["in_view"] == 0)
             ax.scatter(s["l"][out_of_view] * 100, s["d"][out_of_view] * 100, marker="x", c="k", s=40)
+            if "reachable" in s.dtype.names:  # empty (nan) unless the config has a reach: section
+                unreachable = m & (s["reachable"] == 0)
+                ax.scatter(s["l"][unreachable] * 100, s["d"][unreachable] * 100, marker="s", facecolors="none",
+                           edgecolors="k", linewidths=1.5, s=420)
             ax.set_title(f"θ = {th:g}°, φ = {ph:g}°", fontsize=9)
             ax.grid(True, alpha=0.3)
             if i == len(thetas) - 1:
@@ -36,7 +40,11 @@ def main():
                 ax.set_ylabel("d [cm]")
     fig.colorbar(sc, ax=axes, label="success rate (right pose found)", shrink=0.8)
     total = s["found"].sum() / s["trials"].sum()
-    fig.suptitle(f"Hole found per viewpoint (cf. paper Fig. 5): {total:.1%} of all frames; x: hole not wholly in view")
+    reach = ""
+    if "reachable" in s.dtype.names and np.isfinite(s["reachable"]).any():
+        reach = f"; square: KR120 cannot reach ({int((s['reachable'] == 0).sum())} of {len(s)})"
+    fig.suptitle(f"Hole found per viewpoint (cf. paper Fig. 5): {total:.1%} of all frames; x: hole not wholly in view"
+                 + reach)
     fig.savefig(out / "scan.png", dpi=100)
     plt.close(fig)
 

@@ -12,15 +12,20 @@
 namespace p2pvs
 {
 
+Kr120Params loadKr120ParamsNamedIn(const std::string &configFile, const std::string &robotFile)
+{
+  std::filesystem::path path(robotFile);
+  if (path.is_relative())
+    path = std::filesystem::path(configFile).parent_path() / path;
+  return loadKr120ParamsFile(path.string());
+}
+
 std::unique_ptr<Kr120Robot> makeKr120Robot(const ServoConfig &c)
 {
   const ConfigNode &opts = *c.robotOptions;
   const std::string file = opts.getString("config", std::string("kr120r2500pro.yaml"));
   opts.finish();
-  std::filesystem::path path(file);
-  if (path.is_relative())
-    path = std::filesystem::path(c.file).parent_path() / path;
-  const Kr120Params params = loadKr120ParamsFile(path.string());
+  const Kr120Params params = loadKr120ParamsNamedIn(c.file, file);
 
   // The goal must be reachable too, or the run is doomed from the start; say so before simulating anything.
   Kr120Model model(params, c.cMt);

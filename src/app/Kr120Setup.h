@@ -21,6 +21,9 @@ namespace p2pvs
 */
 std::unique_ptr<Kr120Robot> makeKr120Robot(const ServoConfig &config);
 
+//! The robot file a config names (relative to that config's folder), loaded and checked.
+Kr120Params loadKr120ParamsNamedIn(const std::string &configFile, const std::string &robotFile);
+
 //! The extra log.csv columns of a KR120 run (joint angles and tracking errors in deg, tool tracking error in mm).
 std::vector<std::string> kr120LogColumns();
 std::vector<double> kr120LogValues(const Kr120Robot &robot);

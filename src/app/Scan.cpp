@@ -11,7 +11,12 @@
 #include <visp3/core/vpMath.h>
 #include <visp3/core/vpMeterPixelConversion.h>
 
+#include <p2pvs/sim/Kr120Ik.h>
+#include <p2pvs/sim/Kr120Model.h>
+
 #include "D435HoleSensor.h"
+#include "Kr120Setup.h"
+#include "KukaPose.h"
 #include "ParallelFor.h"
 
 namespace p2pvs
@@ -75,6 +80,14 @@ ScanConfig loadScanConfig(const ConfigNode &root)
   c.maxAxisError = vpMath::rad(s.getDouble("max_axis_error", vpMath::deg(c.maxAxisError), Bounds::positive(), "deg"));
   c.threads = s.getInt("threads", 0, Bounds::nonNegative());
   s.finish();
+  if (root.has("reach")) {
+    const ConfigNode r = root.child("reach");
+    const std::string robot = r.getString("robot", std::string("kr120r2500pro.yaml"));
+    const vpHomogeneousMatrix cMt =
+        poseFromKuka(r.getVector("cMt", 6, std::vector<double>{0, 0.15, 0, 0, 0, 0}, "[x, y, z, a, b, c] (m, deg)"));
+    r.finish();
+    c.reach = ScanConfig::Reach{loadKr120ParamsNamedIn(root.file(), robot), cMt};
+  }
   c.render = loadRenderConfig(root);
   return c;
 }
@@ -123,12 +136,20 @@ std::vector<ScanRow> runScan(const ScanConfig &c, const std::function<void(int, 
     auto camera = std::make_shared<SimulatedD435>(c.render.scene, c.render.d435.camera, c.render.d435.settings);
     auto detector = std::make_shared<HoleDetector>(detectorParamsFor(c.render.scene, c.render.d435));
     auto cap = std::make_shared<D435Capture>();
-    return [&, camera, detector, cap](int i) {
+    std::shared_ptr<Kr120Model> robot;
+    if (c.reach)
+      robot = std::make_shared<Kr120Model>(c.reach->robot, c.reach->cMt);
+    return [&, camera, detector, cap, robot](int i) {
       ScanRow &row = rows[i];
       row.v = grid[i];
       const vpHomogeneousMatrix cMh = holePoseFromViewpoint(row.v);
       const vpHomogeneousMatrix wMc = c.render.wMh * cMh.inverse();
       row.inView = mouthInView(cMh, diameter, c.render.d435.camera);
+      if (robot) {
+        const Kr120IkResult ik = solveIk(*robot, wMc * c.reach->cMt, Kr120Frame::tool, c.reach->robot.home);
+        row.reachable = ik.ok;
+        row.reachNote = ik.reason;
+      }
       row.trials = c.trials;
       std::vector<double> pos, axis, ms;
       for (int t = 0; t < c.trials; ++t) {
@@ -165,13 +186,14 @@ void writeScanCsv(const std::string &path, const std::vector<ScanRow> &rows)
   if (!out)
     throw std::runtime_error(path + ": cannot write");
   out << "d,l,theta,phi,in_view,trials,returned,found,success_rate,pos_err_mean_mm,pos_err_p95_mm,"
-         "axis_err_mean_deg,axis_err_p95_deg,ms_mean\n"
+         "axis_err_mean_deg,axis_err_p95_deg,ms_mean,reachable\n"
       << std::setprecision(8);
   for (const ScanRow &r : rows)
     out << r.v.d << ',' << r.v.l << ',' << vpMath::deg(r.v.theta) << ',' << vpMath::deg(r.v.phi) << ',' << int(r.inView)
         << ',' << r.trials << ',' << r.returned << ',' << r.found << ',' << double(r.found) / r.trials << ','
         << 1000 * r.posErrMean << ',' << 1000 * r.posErrP95 << ',' << vpMath::deg(r.axisErrMean) << ','
-        << vpMath::deg(r.axisErrP95) << ',' << r.msMean << '\n';
+        << vpMath::deg(r.axisErrP95) << ',' << r.msMean << ',' << (r.reachable ? (*r.reachable ? "1" : "0") : "")
+        << '\n';
 }
 
 } // namespace p2pvs

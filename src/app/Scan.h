@@ -5,6 +5,10 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
+#include <p2pvs/sim/Kr120Params.h>
+
 #include "SceneConfig.h"
 #include "Viewpoint.h"
 
@@ -27,6 +31,12 @@ struct ScanConfig {
   double maxPositionError = 0.005; //!< m: a detection further off than this is not "found"
   double maxAxisError = 0.0349;    //!< rad (2 deg)
   int threads = 0;
+  //! Optional `reach:` section: whether the KR120 can put the camera at each viewpoint (IK inside joint limits).
+  struct Reach {
+    Kr120Params robot;
+    vpHomogeneousMatrix cMt; //!< the tool in the camera frame, as poses.cMt of a servo config
+  };
+  std::optional<Reach> reach;
 };
 
 ScanConfig loadScanConfig(const ConfigNode &root);
@@ -41,6 +51,8 @@ struct ScanRow {
   int found = 0;    //!< ... and that pose was right (errors under the bounds)
   double posErrMean = 0, posErrP95 = 0, axisErrMean = 0, axisErrP95 = 0;
   double msMean = 0;
+  std::optional<bool> reachable; //!< with a `reach:` section: the KR120 can put the camera here
+  std::string reachNote;         //!< why not
 };
 
 //! The grid in the order of scan.csv: d, then l, then theta, then phi.

@@ -36,16 +36,19 @@ int runScanCommand(const ScanOptions &o)
   const std::vector<ScanRow> rows = runScan(c, [&progress](int done, int) { progress.update(done); });
   progress.finish();
   writeScanCsv((std::filesystem::path(o.out) / "scan.csv").string(), rows);
-  int found = 0, inView = 0, foundInView = 0, trials = 0;
+  int found = 0, inView = 0, foundInView = 0, trials = 0, reachable = 0;
   for (const ScanRow &r : rows) {
+    reachable += r.reachable.value_or(false);
     found += r.found;
     trials += r.trials;
     inView += r.inView ? r.trials : 0;
     foundInView += r.inView ? r.found : 0;
   }
   std::cout << n << " viewpoints x " << c.trials << " trials: found " << found << "/" << trials << " frames; "
-            << foundInView << "/" << inView << " of those with the whole hole in view; wrote " << o.out
-            << "/scan.csv\n";
+            << foundInView << "/" << inView << " of those with the whole hole in view; ";
+  if (c.reach)
+    std::cout << reachable << "/" << n << " viewpoints reachable by the KR120; ";
+  std::cout << "wrote " << o.out << "/scan.csv\n";
   if (!o.noPlots && runPlotScript("plot_scan.py", o.out) != 0)
     return 3;
   return 0;

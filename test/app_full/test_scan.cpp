@@ -40,3 +40,48 @@ TEST(Scan, TheGridHasThePapersHundredAndFortyFourViewpoints)
   EXPECT_NEAR(grid.back().d, 1.2, 1e-12);
   EXPECT_NEAR(vpMath::deg(grid.back().phi), 10.0, 1e-9);
 }
+
+namespace
+{
+
+std::vector<p2pvs::ScanRow> reachScan(double wallX)
+{
+  const std::string text =
+      "seed: 3\n"
+      "scan: {d: [0.3, 0.6, 0.3], l: [0.0, 0.3, 0.3], theta: [0, 0, 1], phi: [0, 0, 1], trials: 1}\n"
+      "poses: {wMh: [" +
+      std::to_string(wallX) +
+      ", 0, 0.6, -90, 0, -90]}\n"
+      "reach: {robot: config/kr120r2500pro.yaml, cMt: [0, 0.15, 0, 0, 0, 0]}\n"
+      "camera: {type: d435}\n";
+  return p2pvs::runScan(p2pvs::loadScanConfig(p2pvs::ConfigNode::loadString(text, "reach-scan")));
+}
+
+} // namespace
+
+TEST(Scan, TheKr120ReachesTheViewpointsOfItsExperimentButNotAWallBeyondItsArm)
+{
+  // The wall of the KR120 experiment, 2.4 m ahead and 0.6 m up: the wrist centre stays within about 1.9 m of the
+  // shoulder (A2 at 0.35 m, 0.675 m), inside the 2.15 m of the upper arm and forearm (REFERENCE.md section 5).
+  for (const p2pvs::ScanRow &r : reachScan(2.4)) {
+    ASSERT_TRUE(r.reachable.has_value());
+    EXPECT_TRUE(*r.reachable) << "d " << r.v.d << ", l " << r.v.l << ": " << r.reachNote;
+  }
+  // A wall 4 m ahead: the camera is at least 3.4 m out, the wrist centre beyond 2.15 m of the shoulder plus the
+  // flange (0.215 m) and the camera's mount.
+  for (const p2pvs::ScanRow &r : reachScan(4.0)) {
+    ASSERT_TRUE(r.reachable.has_value());
+    EXPECT_FALSE(*r.reachable) << "d " << r.v.d << ", l " << r.v.l;
+    EXPECT_FALSE(r.reachNote.empty());
+  }
+}
+
+TEST(Scan, WithoutAReachSectionNothingIsMarked)
+{
+  const std::string text =
+      "scan: {d: [0.6, 0.6, 0.3], l: [0.0, 0.0, 0.3], theta: [0, 0, 1], phi: [0, 0, 1], trials: 1}\n";
+  const p2pvs::ScanConfig c = p2pvs::loadScanConfig(p2pvs::ConfigNode::loadString(text, "plain-scan"));
+  EXPECT_FALSE(c.reach.has_value());
+  for (const p2pvs::ScanRow &r : p2pvs::runScan(c))
+    EXPECT_FALSE(r.reachable.has_value());
+}
