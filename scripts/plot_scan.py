@@ -18,8 +18,10 @@ def main():
     out = Path(sys.argv[1])
     s = np.atleast_1d(np.genfromtxt(out / "scan.csv", delimiter=",", names=True))
     thetas, phis = np.unique(s["theta"]), np.unique(s["phi"])
-    fig, axes = plt.subplots(len(thetas), len(phis), figsize=(3.2 * len(phis) + 1.5, 2.9 * len(thetas)),
+    height = 2.9 * len(thetas) + 0.7  # the last 0.7 inch for the two-line title
+    fig, axes = plt.subplots(len(thetas), len(phis), figsize=(3.2 * len(phis) + 1.5, height),
                              squeeze=False, sharex=True, sharey=True)
+    fig.subplots_adjust(top=1 - 0.85 / height, bottom=0.45 / height + 0.05)
     for i, th in enumerate(thetas[::-1]):
         for j, ph in enumerate(phis):
             ax = axes[i][j]
@@ -34,6 +36,7 @@ def main():
                            edgecolors="k", linewidths=1.5, s=420)
             ax.set_title(f"θ = {th:g}°, φ = {ph:g}°", fontsize=9)
             ax.grid(True, alpha=0.3)
+            ax.margins(0.15)
             if i == len(thetas) - 1:
                 ax.set_xlabel("l [cm]")
             if j == 0:
@@ -43,8 +46,8 @@ def main():
     reach = ""
     if "reachable" in s.dtype.names and np.isfinite(s["reachable"]).any():
         reach = f"; square: KR120 cannot reach ({int((s['reachable'] == 0).sum())} of {len(s)})"
-    fig.suptitle(f"Hole found per viewpoint (cf. paper Fig. 5): {total:.1%} of all frames; x: hole not wholly in view"
-                 + reach)
+    fig.suptitle(f"Hole found per viewpoint (cf. paper Fig. 5): {total:.1%} of all frames\n"
+                 f"x: hole not wholly in view{reach}", fontsize=10)
     fig.savefig(out / "scan.png", dpi=100)
     plt.close(fig)
 
