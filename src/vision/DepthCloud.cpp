@@ -9,24 +9,36 @@ namespace p2pvs
 
 void depthToCloud(const std::vector<std::uint16_t> &depth, const CameraIntrinsics &K, double depthScale, Cloud &out)
 {
+  depthToCloud(depth, K, depthScale, 0, 0, K, out);
+}
+
+void depthToCloud(const std::vector<std::uint16_t> &depth, const CameraIntrinsics &K, double depthScale, int u0, int v0,
+                  const CameraIntrinsics &window, Cloud &out)
+{
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  out.resize(static_cast<std::size_t>(K.width) * K.height);
-  out.width = K.width;
-  out.height = K.height;
+  out.resize(static_cast<std::size_t>(window.width) * window.height);
+  out.width = window.width;
+  out.height = window.height;
   out.is_dense = false;
-  for (int v = 0; v < K.height; ++v) {
-    const double ry = (v - K.cy) / K.fy;
-    for (int u = 0; u < K.width; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * K.width + u;
-      pcl::PointXYZ &p = out[i];
-      if (depth[i] == 0) {
-        p.x = p.y = p.z = nan;
+  // Single precision per pixel, and the ray of each column computed once: this runs on every pixel of a frame.
+  thread_local std::vector<float> rx;
+  rx.resize(window.width);
+  for (int u = 0; u < window.width; ++u)
+    rx[u] = static_cast<float>((u - window.cx) / window.fx);
+  const float scale = static_cast<float>(depthScale);
+  for (int v = 0; v < window.height; ++v) {
+    const float ry = static_cast<float>((v - window.cy) / window.fy);
+    const std::uint16_t *row = depth.data() + static_cast<std::size_t>(v + v0) * K.width + u0;
+    pcl::PointXYZ *p = &out[static_cast<std::size_t>(v) * window.width];
+    for (int u = 0; u < window.width; ++u, ++p) {
+      if (row[u] == 0) {
+        p->x = p->y = p->z = nan;
         continue;
       }
-      const double z = depth[i] * depthScale;
-      p.x = static_cast<float>((u - K.cx) / K.fx * z);
-      p.y = static_cast<float>(ry * z);
-      p.z = static_cast<float>(z);
+      const float z = row[u] * scale;
+      p->x = rx[u] * z;
+      p->y = ry * z;
+      p->z = z;
     }
   }
 }

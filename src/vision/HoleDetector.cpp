@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include <p2pvs/vision/HoleDetector.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -22,7 +23,10 @@ struct HoleDetector::Impl {
   std::vector<std::uint8_t> labels;
   std::vector<RimPoint> rim;
 
-  HoleDetection run(const Cloud &cloud, const CameraIntrinsics &K);
+  HoleDetection run(const Cloud &cloud, const CameraIntrinsics &K, const HoleDetectorParams &params);
+  //! The window first when there is one, then the full frame if the window held no hole. cloudOf(window, Kw)
+  //! gives the organized cloud of a window of the image (all of it when window is empty) with its intrinsics.
+  template <typename CloudOf> HoleDetection search(const CameraIntrinsics &K, CloudOf &&cloudOf);
 };
 
 namespace
@@ -64,9 +68,100 @@ template <typename F> HoleDetection timed(F &&f)
   return d;
 }
 
+//! The search window around the expected position's projection, clipped to the image; none when there is no
+//! usable expected position (unset, NaN, behind the camera), or when the clipped window could not hold the
+//! whole mouth (its centre off the image) or is most of the image (a fallback would then double the cost).
+std::optional<PixelWindow> searchWindow(const HoleDetectorParams &p, const CameraIntrinsics &K)
+{
+  if (!(p.searchWindowDiameters > 0) || !(p.expectedDiameter > 0) || !p.expectedPosition ||
+      p.expectedPosition->size() != 3)
+    return std::nullopt;
+  const vpColVector &e = *p.expectedPosition;
+  if (!std::isfinite(e[0]) || !std::isfinite(e[1]) || !std::isfinite(e[2]) || !(e[2] > 0))
+    return std::nullopt;
+  const double u = K.fx * e[0] / e[2] + K.cx, v = K.fy * e[1] / e[2] + K.cy;
+  const double diameter = p.expectedDiameter * std::max(K.fx, K.fy) / e[2]; // px, the largest it can look
+  const double half = p.searchWindowDiameters * diameter;
+  if (!std::isfinite(u) || !std::isfinite(v) || !std::isfinite(half))
+    return std::nullopt;
+  const double u0 = std::clamp(std::floor(u - half), 0.0, static_cast<double>(K.width));
+  const double u1 = std::clamp(std::ceil(u + half) + 1, 0.0, static_cast<double>(K.width));
+  const double v0 = std::clamp(std::floor(v - half), 0.0, static_cast<double>(K.height));
+  const double v1 = std::clamp(std::ceil(v + half) + 1, 0.0, static_cast<double>(K.height));
+  if (u1 - u0 < diameter || v1 - v0 < diameter || u1 - u0 < 8 || v1 - v0 < 8)
+    return std::nullopt;
+  if ((u1 - u0) * (v1 - v0) > 0.5 * K.width * K.height)
+    return std::nullopt;
+  return PixelWindow{static_cast<int>(u0), static_cast<int>(v0), static_cast<int>(u1 - u0), static_cast<int>(v1 - v0)};
+}
+
+//! The crop's intrinsics: every stage works in pixel coordinates of K, so shifting the principal point by the
+//! window's corner makes the crop's points, and the pose found in it, those of the full image.
+CameraIntrinsics windowIntrinsics(const CameraIntrinsics &K, const PixelWindow &w)
+{
+  CameraIntrinsics Kw = K;
+  Kw.cx -= w.u0;
+  Kw.cy -= w.v0;
+  Kw.width = w.width;
+  Kw.height = w.height;
+  return Kw;
+}
+
+//! The thresholds that are written for a full frame, restated for a window holding a fraction of its pixels.
+HoleDetectorParams windowParams(const HoleDetectorParams &p, const CameraIntrinsics &K, const PixelWindow &w)
+{
+  HoleDetectorParams q = p;
+  const double fraction = static_cast<double>(w.width) * w.height / (static_cast<double>(K.width) * K.height);
+  // minValidPoints says when a frame is too empty to work on; a window is meant to be a small part of the
+  // frame, so it needs the same share of valid pixels, not the same count.
+  q.minValidPoints = static_cast<int>(std::ceil(p.minValidPoints * fraction));
+  // The wall's normal, which is the hole's axis, is fitted on a patch several times narrower than the frame: its
+  // tilt error is sqrt(12) sigma_z / (width sqrt(samples)), so the window is sampled more densely than the frame,
+  // to planeWindowSamples pixels. As many samples as the frame's grid (some 11 000) would cost as much time as
+  // the frame's plane fit, the window's largest stage.
+  const double step = std::sqrt(static_cast<double>(w.width) * w.height / std::max(1, p.planeWindowSamples));
+  q.planeStride = std::clamp(static_cast<int>(std::floor(step)), 1, std::max(1, p.planeStride));
+  // The other thresholds hold as they are: the inlier fraction is of the points sampled (the window is mostly
+  // wall, as a frame is), and the rim's minimum cluster size comes from the expected diameter, not the image.
+  return q;
+}
+
+//! The window's part of an organized cloud, copied into out; the cloud itself when the window is empty.
+const Cloud &crop(const Cloud &in, const PixelWindow &w, Cloud &out)
+{
+  if (w.empty())
+    return in;
+  out.resize(static_cast<std::size_t>(w.width) * w.height);
+  out.width = w.width;
+  out.height = w.height;
+  out.is_dense = false;
+  for (int v = 0; v < w.height; ++v)
+    std::copy_n(&in.at(w.u0, w.v0 + v), w.width, &out.at(0, v));
+  return out;
+}
+
 } // namespace
 
-HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K)
+template <typename CloudOf> HoleDetection HoleDetector::Impl::search(const CameraIntrinsics &K, CloudOf &&cloudOf)
+{
+  const std::optional<PixelWindow> w = searchWindow(params, K);
+  if (!w)
+    return run(cloudOf(PixelWindow{}, K), K, params);
+  const CameraIntrinsics Kw = windowIntrinsics(K, *w);
+  HoleDetection d = run(cloudOf(*w, Kw), Kw, windowParams(params, K, *w));
+  d.window = *w;
+  d.fromWindow = true;
+  if (d.found)
+    return d;
+  // Nothing in the window: the hole moved more than predicted, an occluder, a wrong prediction. The full frame
+  // gives the same answer as without a window.
+  HoleDetection full = run(cloudOf(PixelWindow{}, K), K, params);
+  full.window = *w;
+  full.windowReason = d.reason;
+  return full;
+}
+
+HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K, const HoleDetectorParams &params)
 {
   std::size_t valid = 0;
   for (const pcl::PointXYZ &p : in)
@@ -190,8 +285,10 @@ HoleDetection HoleDetector::detect(const std::vector<std::uint16_t> &depth, cons
       return failed(HoleDetectionFailure::BadInput, "depth image has " + std::to_string(depth.size()) +
                                                         " pixels, intrinsics say " + std::to_string(K.width) + "x" +
                                                         std::to_string(K.height));
-    depthToCloud(depth, K, depthScale, m_impl->cloud);
-    return m_impl->run(m_impl->cloud, K);
+    return m_impl->search(K, [&](const PixelWindow &w, const CameraIntrinsics &Kw) -> const Cloud & {
+      depthToCloud(depth, K, depthScale, w.u0, w.v0, Kw, m_impl->cloud);
+      return m_impl->cloud;
+    });
   });
 }
 
@@ -203,7 +300,9 @@ HoleDetection HoleDetector::detect(const Cloud &cloud, const CameraIntrinsics &K
     if (!usable(K) || cloud.height < 2 || static_cast<int>(cloud.width) != K.width ||
         static_cast<int>(cloud.height) != K.height || cloud.size() != static_cast<std::size_t>(K.width) * K.height)
       return failed(HoleDetectionFailure::BadInput, "the cloud is not organized as the intrinsics' image");
-    return m_impl->run(cloud, K);
+    return m_impl->search(K, [&](const PixelWindow &w, const CameraIntrinsics &) -> const Cloud & {
+      return crop(cloud, w, m_impl->cloud);
+    });
   });
 }
 
@@ -217,7 +316,9 @@ HoleDetection HoleDetector::detect(const Cloud &cloud)
     const std::optional<CameraIntrinsics> K = estimateIntrinsics(cloud);
     if (!K)
       return failed(HoleDetectionFailure::TooFewPoints, "cannot recover the intrinsics from the cloud");
-    return m_impl->run(cloud, *K);
+    return m_impl->search(*K, [&](const PixelWindow &w, const CameraIntrinsics &) -> const Cloud & {
+      return crop(cloud, w, m_impl->cloud);
+    });
   });
 }
 

@@ -24,6 +24,13 @@ if(TARGET p2pvs_sim_render)
     SOURCES test_rendered.cpp
     LIBS p2pvs_vision_test_support p2pvs_sim_render
     TIMEOUT 300)
+  # The search window against the full frame on the same frames.
+  p2pvs_add_test(test_vision_window
+    SOURCES test_window.cpp
+    LIBS p2pvs_vision_test_support p2pvs_sim_render
+    TIMEOUT 300)
+  target_include_directories(test_vision_window SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_link_libraries(test_vision_window PRIVATE ${PCL_COMMON_LIBRARIES})
 endif()
 
 # `p2pvs detect`, when the app is built.

@@ -21,6 +21,12 @@ enum class HoleDetectionFailure {
 //! A short lower-case name for logs and JSON ("no plane", ...).
 const char *toString(HoleDetectionFailure failure);
 
+//! A rectangle of image pixels: columns u0 .. u0 + width - 1, rows v0 .. v0 + height - 1.
+struct PixelWindow {
+  int u0 = 0, v0 = 0, width = 0, height = 0;
+  bool empty() const { return width <= 0 || height <= 0; }
+};
+
 //! The hole pose in the camera frame (REFERENCE.md section 1), or why there is none. Never holds a NaN pose.
 struct HoleDetection {
   bool found = false;
@@ -39,7 +45,12 @@ struct HoleDetection {
   int circleInliers = 0; //!< rim points within tolerance of the fitted circle
   double circleRms = 0;  //!< RMS radial residual of the circle inliers (m)
   int candidates = 0;    //!< openings that passed every check
-  double ms = 0;         //!< wall-clock time of the detection
+  double ms = 0;         //!< wall-clock time of the detection, window and full frame together
+
+  // The search window (HoleDetectorParams::searchWindowDiameters).
+  PixelWindow window;       //!< the window searched first, in pixels of the full image; empty when none was
+  bool fromWindow = false;  //!< this result is the window's; false: the full frame's (no window, or fallback)
+  std::string windowReason; //!< why the window held no hole, when the full frame was searched after it
 };
 
 } // namespace p2pvs

@@ -31,6 +31,9 @@ struct HoleDetectorParams {
   int planeStride = 6;    //!< the plane is fitted on every n-th pixel of every n-th row
   int planeMaxIterations = 200;
   double planeMinInlierFraction = 0.3; //!< of the sampled valid points
+  //! In a search window the plane's grid is made finer, down to every pixel, until it holds this many pixels:
+  //! the window's patch of wall is narrower than a frame's, and its normal's error grows as its width shrinks.
+  int planeWindowSamples = 3000;
 
   double openingSigmas = 3;           //!< a pixel deeper than the wall by this many sigma_z belongs to an opening
   double rimClusterPixels = 2.5;      //!< rim points closer than this many pixel footprints are one rim
@@ -49,6 +52,12 @@ struct HoleDetectorParams {
   //! When set, the opening whose centre is nearest to this point (camera frame, m) is chosen; when unset,
   //! several fitting openings are "ambiguous".
   std::optional<vpColVector> expectedPosition;
+
+  //! With an expected position in front of the camera, the hole is first looked for in a square window centred
+  //! on its projection, of half-size this many expected diameters at its depth, clipped to the image; when the
+  //! window holds no hole the full frame is searched. 0: always the full frame. The window must hold the mouth
+  //! (one diameter) plus the prediction's error and enough wall around it for the plane: 2.5 to 3.
+  double searchWindowDiameters = 0;
 };
 
 } // namespace p2pvs
