@@ -37,6 +37,8 @@ robot:               # the simulated KUKA KR120 R2500 pro (Simbody); "robot: kr1
 camera:              # the Intel RealSense D435 on the flange, rendered with OSMesa; its depth goes to the PCL detector
   type: d435
   fps: 30              # depth frames per second: 30, 60 or 90; between frames the loop holds the last measurement
+  search_window: 3     # the detector looks first in a window of this half-size (hole diameters) around the hole
+                       # predicted from the last frame, the full frame only when it holds no hole; 0 = full frame
   resolution: 848x480  # 848x480 (fx = fy = 424.2), 640x480 or 1280x720
   range: [0.3, 3.0]    # m, valid depth range; 0 outside
   noise: true          # axial noise sigma_z = z^2 s / (fx B), s = subpixel, B = baseline

@@ -33,6 +33,8 @@ DetectConfig loadDetectConfigFile(const std::string &path, std::optional<unsigne
   const ConfigNode::Mode camera = root.mode("camera", "d435", {"d435", "ideal"});
   if (camera.type == "d435" && camera.options) {
     camera.options->getInt("fps", 30, Bounds::positive()); // the servo's frame rate: one frame here
+    // The servo's search window: one frame here, with no earlier one to predict the hole from.
+    camera.options->getDouble("search_window", 3, Bounds::nonNegative());
     c.render.d435 = loadD435(*camera.options, seed);
   } else
     c.render.d435 = loadD435(ConfigNode::loadString("{}", root.file()), seed);

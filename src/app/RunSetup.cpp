@@ -24,8 +24,15 @@ std::unique_ptr<HoleSensor> makeSensor(const ServoConfig &c)
   if (c.camera == "ideal")
     return std::make_unique<IdealHoleSensor>(c.wMh);
   if (c.camera == "d435")
-    return std::make_unique<D435HoleSensor>(c.scene, c.d435, c.cameraFps, detectorParamsFor(c.scene, c.d435));
+    return std::make_unique<D435HoleSensor>(c.scene, c.d435, c.cameraFps, servoDetectorParams(c));
   throw ConfigError(c.file + ": key 'camera': '" + c.camera + "' is not available in this build");
+}
+
+HoleDetectorParams servoDetectorParams(const ServoConfig &c)
+{
+  HoleDetectorParams p = detectorParamsFor(c.scene, c.d435);
+  p.searchWindowDiameters = c.searchWindow;
+  return p;
 }
 
 } // namespace p2pvs

@@ -5,6 +5,7 @@
 
 #include <p2pvs/sim/HoleSensor.h>
 #include <p2pvs/sim/Robot.h>
+#include <p2pvs/vision/HoleDetectorParams.h>
 
 #include "ServoConfig.h"
 
@@ -15,5 +16,7 @@ namespace p2pvs
 std::unique_ptr<Robot> makeRobot(const ServoConfig &c);
 //! The hole sensor the config's `camera` mode names.
 std::unique_ptr<HoleSensor> makeSensor(const ServoConfig &c);
+//! The detector settings of the servo's d435 camera: the scene's hole, the camera's noise, its search window.
+HoleDetectorParams servoDetectorParams(const ServoConfig &c);
 
 } // namespace p2pvs

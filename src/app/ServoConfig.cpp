@@ -104,6 +104,9 @@ ServoConfig loadServoConfig(const ConfigNode &root)
     if (fps != 30 && fps != 60 && fps != 90)
       c.cameraOptions->fail("fps", "30, 60 or 90 (the D435's depth rates)");
     c.cameraFps = fps;
+    c.searchWindow = c.cameraOptions->getDouble("search_window", c.searchWindow, Bounds::nonNegative());
+    if (c.searchWindow > 0 && c.searchWindow < 1)
+      c.cameraOptions->fail("search_window", "0 (off) or at least 1 hole diameter (3 is the default)");
     c.d435 = loadD435(*c.cameraOptions, c.seed);
   }
   root.finish();

@@ -56,6 +56,9 @@ struct ServoConfig {
   Scene scene;           //!< the wall, its hole(s) and clutter around wMh (the `scene` mapping; for d435 and video)
   D435Config d435;       //!< camera: {type: d435, ...} options
   double cameraFps = 30; //!< frames per second of the d435 camera (30, 60 or 90)
+  //! d435's search_window: the detector looks first around the predicted hole, in a window of half-size this many
+  //! hole diameters (HoleDetectorParams::searchWindowDiameters); 0 = always the full frame
+  double searchWindow = 3;
 };
 
 //! Robot and camera modes this build can run.

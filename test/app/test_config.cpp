@@ -106,6 +106,10 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenCase{"timeout shorter than the stop", "timeout: 5.0", "timeout: 0.1", "'measurement.timeout'"},
         BrokenCase{"negative max age", "max_age: 0.1", "max_age: -1", "'measurement.max_age'"},
         BrokenCase{"a frame rate the D435 has not", "camera: ideal", "camera: {type: d435, fps: 45}", "'camera.fps'"},
+        BrokenCase{"a negative search window", "camera: ideal", "camera: {type: d435, search_window: -1}",
+                   "'camera.search_window'"},
+        BrokenCase{"a search window smaller than the hole", "camera: ideal", "camera: {type: d435, search_window: 0.5}",
+                   "'camera.search_window'"},
         BrokenCase{"a D435 option misspelt", "camera: ideal", "camera: {type: d435, nosie: false}", "'camera.nosie'"},
         BrokenCase{"not YAML", "servo:", "servo: [unclosed", "not valid YAML"}));
 
@@ -129,4 +133,16 @@ TEST(ServoConfig, ModesAreAStringOrAMappingWithAType)
   const p2pvs::ServoConfig c = p2pvs::loadServoConfig(ConfigNode::loadString(minimal, "minimal"));
   EXPECT_EQ(c.camera, "ideal");
   EXPECT_EQ(c.form, p2pvs::ControlForm::PseudoInverseTool);
+}
+
+TEST(ServoConfig, TheD435SearchWindowIsOnByDefaultAndCanBeTurnedOff)
+{
+  const std::string minimal =
+      "servo: {}\nposes: {initial_cMh: [0, 0, 1, 0, 0, 0], desired_cMh: [0, 0, 0.5, 0, 0, 0]}\n";
+  const p2pvs::ServoConfig on =
+      p2pvs::loadServoConfig(ConfigNode::loadString(minimal + "camera: {type: d435}\n", "on"));
+  EXPECT_EQ(on.searchWindow, 3);
+  const p2pvs::ServoConfig off =
+      p2pvs::loadServoConfig(ConfigNode::loadString(minimal + "camera: {type: d435, search_window: 0}\n", "off"));
+  EXPECT_EQ(off.searchWindow, 0);
 }
