@@ -2,7 +2,16 @@
 // The whole loop's real-time factor on the paper's experiment (config/paper_experiment_full.yaml: KR120, D435 at
 // 30 fps, PCL detector), split by stage: render (OSMesa + D435 model), detect, control (feature, vpServo, policy,
 // the loop's own work), dynamics (Simbody), video. Usage: bench_full_loop [CONFIG] [SECONDS] [--video]
-// Prints wall-clock seconds per stage and simulated seconds per wall-clock second, with and without video.
+// Prints wall-clock seconds per stage and simulated seconds per wall-clock second, with and without video, and
+// how many frames the detector's search window served (camera option search_window; 0 in the config turns it off).
+//
+// Issue 6 asks for 2x real time on one core: measure with
+//   taskset -c 0 build/bench/app/bench_full_loop config/paper_experiment_full.yaml 10
+// on an otherwise idle machine (another process on core 0 shows as a slower render and detect). Threads: without
+// taskset, OSMesa's llvmpipe starts a rasteriser thread per core (llvmpipe-0, llvmpipe-1 on 2 cores) and the process
+// two more unnamed ones; under taskset -c 0 there are none of these (llvmpipe reads the affinity mask and renders in
+// the calling thread, as LP_NUM_THREADS=0 would), only Mesa's shader-cache thread, idle after the first frame.
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -53,14 +62,18 @@ public:
   explicit TimedSensor(p2pvs::D435HoleSensor &inner) : m_inner(inner) {}
   p2pvs::HoleMeasurement measure(const vpHomogeneousMatrix &wMc, double t) override
   {
-    const int frames = m_inner.frames();
+    const int before = m_inner.frames();
     const double t0 = cpuNow();
     p2pvs::HoleMeasurement m = m_inner.measure(wMc, t);
     const double dt = cpuNow() - t0;
-    if (m_inner.frames() != frames) {
+    if (m_inner.frames() != before) {
       const double detect = 1e-3 * m_inner.lastDetection().ms;
       detectSeconds += detect;
       renderSeconds += dt - detect;
+      ++frames;
+      const p2pvs::HoleDetection &d = m_inner.lastDetection();
+      windowed += d.fromWindow;
+      fallbacks += !d.window.empty() && !d.fromWindow;
     } else {
       holdSeconds += dt;
     }
@@ -68,6 +81,7 @@ public:
   }
   std::string name() const override { return m_inner.name(); }
   double renderSeconds = 0, detectSeconds = 0, holdSeconds = 0;
+  int frames = 0, windowed = 0, fallbacks = 0; // detections, those the window served, those it sent to the full frame
 
 private:
   p2pvs::D435HoleSensor &m_inner;
@@ -75,6 +89,7 @@ private:
 
 struct Stages {
   double total = 0, render = 0, detect = 0, dynamics = 0, video = 0, simulated = 0;
+  int frames = 0, windowed = 0, fallbacks = 0;
 };
 
 Stages runOnce(p2pvs::ServoConfig c, bool withVideo)
@@ -110,6 +125,9 @@ Stages runOnce(p2pvs::ServoConfig c, bool withVideo)
   s.render = timedSensor.renderSeconds;
   s.detect = timedSensor.detectSeconds;
   s.dynamics = timedRobot.seconds;
+  s.frames = timedSensor.frames;
+  s.windowed = timedSensor.windowed;
+  s.fallbacks = timedSensor.fallbacks;
   s.simulated = c.duration;
   return s;
 }
@@ -122,7 +140,11 @@ void print(const char *what, const Stages &s)
             << std::setprecision(3) << "  render " << s.render << " s (" << 100 * s.render / s.total << "%), detect "
             << s.detect << " s (" << 100 * s.detect / s.total << "%), dynamics " << s.dynamics << " s ("
             << 100 * s.dynamics / s.total << "%), control and loop " << control << " s (" << 100 * control / s.total
-            << "%), video " << s.video << " s (" << 100 * s.video / s.total << "%)\n";
+            << "%), video " << s.video << " s (" << 100 * s.video / s.total << "%)\n"
+            << "  per frame: render " << 1000 * s.render / std::max(1, s.frames) << " ms, detect "
+            << 1000 * s.detect / std::max(1, s.frames) << " ms over " << s.frames
+            << " frames; search window: " << s.windowed << " found in it, " << s.fallbacks
+            << " sent to the full frame\n";
 }
 
 } // namespace

@@ -3,6 +3,9 @@
 // measured in the same run: the depth-to-cloud conversion, a full-resolution plane segmentation alone, and the
 // naive PCL pipeline of issue 5 (full-resolution RANSAC plane + normals + BoundaryEstimation + circle RANSAC,
 // no cropping). Prints Google Benchmark's table, then ratios and each pipeline's accuracy against the truth.
+// BM_HoleDetectorWindow is the servo's case: the expected position known (here 1 cm off the truth, as a prediction
+// from the last frame would be), and the search window of 3 diameters around it; the summary prints its ratio to
+// the full frame's BM_HoleDetector, measured in the same run. For one core: taskset -c 0 bench_hole_detector.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -111,16 +114,29 @@ void BM_PlaneFullResolution(benchmark::State &state)
   }
 }
 
-void runDetector(benchmark::State &state, const std::string &name, bool bore)
+void runDetector(benchmark::State &state, const std::string &name, bool bore, double window = 0)
 {
   const Frames &f = frames();
   p2pvs::HoleDetectorParams params;
   params.fitBoreAxis = bore;
+  if (window > 0) {
+    params.searchWindowDiameters = window;
+    vpColVector expected(3);
+    expected[0] = f.cMh[0][3] + 0.01;
+    expected[1] = f.cMh[1][3] - 0.01;
+    expected[2] = f.cMh[2][3];
+    params.expectedPosition = expected;
+  }
   p2pvs::HoleDetector detector(params);
   std::size_t i = 0;
   p2pvs::HoleDetection d;
-  for (auto _ : state)
+  int fromWindow = 0;
+  for (auto _ : state) {
     d = detector.detect(f.depth[i++ % f.depth.size()], f.K);
+    fromWindow += d.fromWindow;
+  }
+  if (window > 0 && fromWindow != static_cast<int>(state.iterations()))
+    state.SkipWithError("the window missed the hole: the full frame was searched too");
   record(name, d.found, d.cMh);
 }
 void BM_HoleDetector(benchmark::State &state)
@@ -130,6 +146,14 @@ void BM_HoleDetector(benchmark::State &state)
 void BM_HoleDetectorNoBoreFit(benchmark::State &state)
 {
   runDetector(state, "BM_HoleDetectorNoBoreFit", false);
+}
+void BM_HoleDetectorWindow(benchmark::State &state)
+{
+  runDetector(state, "BM_HoleDetectorWindow", true, 3);
+}
+void BM_HoleDetectorWindowNoBoreFit(benchmark::State &state)
+{
+  runDetector(state, "BM_HoleDetectorWindowNoBoreFit", false, 3);
 }
 
 void BM_NaivePipeline(benchmark::State &state)
@@ -210,6 +234,8 @@ BENCHMARK(BM_DepthToCloud)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlaneFullResolution)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HoleDetector)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HoleDetectorNoBoreFit)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HoleDetectorWindow)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HoleDetectorWindowNoBoreFit)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NaivePipeline)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 class RatioReporter : public benchmark::ConsoleReporter
@@ -236,6 +262,10 @@ public:
         std::cout << "   centre error " << a->second.first << " mm, axis error " << a->second.second << " deg";
       std::cout << "\n";
     }
+    const auto window = m_ms.find("BM_HoleDetectorWindow");
+    if (detector != m_ms.end() && window != m_ms.end())
+      std::cout << "search window (3 diameters, servo's case) vs full frame: " << window->second << " ms vs "
+                << detector->second << " ms per frame, " << detector->second / window->second << "x faster\n";
   }
 
 private:
