@@ -20,14 +20,8 @@ void depthToCloud(const std::vector<std::uint16_t> &depth, const CameraIntrinsic
   out.width = window.width;
   out.height = window.height;
   out.is_dense = false;
-  // Single precision per pixel, and the ray of each column computed once: this runs on every pixel of a frame.
-  thread_local std::vector<float> rx;
-  rx.resize(window.width);
-  for (int u = 0; u < window.width; ++u)
-    rx[u] = static_cast<float>((u - window.cx) / window.fx);
-  const float scale = static_cast<float>(depthScale);
   for (int v = 0; v < window.height; ++v) {
-    const float ry = static_cast<float>((v - window.cy) / window.fy);
+    const double ry = (v - window.cy) / window.fy;
     const std::uint16_t *row = depth.data() + static_cast<std::size_t>(v + v0) * K.width + u0;
     pcl::PointXYZ *p = &out[static_cast<std::size_t>(v) * window.width];
     for (int u = 0; u < window.width; ++u, ++p) {
@@ -35,10 +29,10 @@ void depthToCloud(const std::vector<std::uint16_t> &depth, const CameraIntrinsic
         p->x = p->y = p->z = nan;
         continue;
       }
-      const float z = row[u] * scale;
-      p->x = rx[u] * z;
-      p->y = ry * z;
-      p->z = z;
+      const double z = row[u] * depthScale;
+      p->x = static_cast<float>((u - window.cx) / window.fx * z);
+      p->y = static_cast<float>(ry * z);
+      p->z = static_cast<float>(z);
     }
   }
 }

@@ -167,8 +167,8 @@ TEST(HoleDetectorWindow, CloudPathCropsTheSame)
   EXPECT_TRUE(fromCloud.fromWindow);
   EXPECT_EQ(fromCloud.window.u0, fromDepth.window.u0);
   EXPECT_EQ(fromCloud.window.height, fromDepth.window.height);
-  // The same pixels, back-projected in double here and single precision in the detector.
-  EXPECT_LT(centreDistance(fromCloud.cMh, fromDepth.cMh), 1e-4);
+  // The same pixels back-projected by the same formula (up to the rounding of a shifted principal point).
+  EXPECT_LT(centreDistance(fromCloud.cMh, fromDepth.cMh), 1e-6);
 }
 
 TEST(HoleDetectorWindow, WrongPredictionFallsBackToTheFullFrame)
