@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
+
 #include <pcl/ModelCoefficients.h>
 #include <pcl/sample_consensus/method_types.h>
 #include <pcl/sample_consensus/model_types.h>
@@ -63,6 +65,25 @@ std::optional<WallPlane> fitWallPlane(const Cloud &cloud, const HoleDetectorPara
   }
   plane.n /= norm;
   plane.offset /= norm;
+  // PCL's own refit on the inliers (setOptimizeCoefficients) works in single precision (covariance and eigen33); on
+  // a search window's patch of wall at 0.8 to 1 m its normal was found 0.1 to 0.2 deg from the double-precision
+  // least squares on the same inliers (test_window.cpp), several times the depth noise's share, and the latter
+  // agreed with the truth and the full frame. So the plane is refitted here, centred, in double precision:
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (int i : inliers.indices)
+    centroid += (*sample)[i].getVector3fMap().cast<double>();
+  centroid /= static_cast<double>(inliers.indices.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (int i : inliers.indices) {
+    const Eigen::Vector3d d = (*sample)[i].getVector3fMap().cast<double>() - centroid;
+    covariance += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+  if (eigen.info() == Eigen::Success && eigen.eigenvectors().col(0).allFinite()) {
+    const Eigen::Vector3d n = eigen.eigenvectors().col(0).normalized();
+    plane.n = n.dot(plane.n) < 0 ? -n : n;
+    plane.offset = -plane.n.dot(centroid);
+  }
   if (plane.offset > 0) { // the camera (origin) must be on the negative side: n points into the wall
     plane.n = -plane.n;
     plane.offset = -plane.offset;
