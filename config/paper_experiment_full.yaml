@@ -39,6 +39,8 @@ camera:              # the Intel RealSense D435 on the flange, rendered with OSM
   fps: 30              # depth frames per second: 30, 60 or 90; between frames the loop holds the last measurement
   search_window: 3     # the detector looks first in a window of this half-size (hole diameters) around the hole
                        # predicted from the last frame, the full frame only when it holds no hole; 0 = full frame
+  bore_check_every: 10 # while the bore's cylinder finds the hole normal to the wall, refit it every this many
+                       # frames only (the wall's normal is the axis between); a tilted bore is fitted every frame
   resolution: 848x480  # 848x480 (fx = fy = 424.2), 640x480 or 1280x720
   range: [0.3, 3.0]    # m, valid depth range; 0 outside
   noise: true          # axial noise sigma_z = z^2 s / (fx B), s = subpixel, B = baseline

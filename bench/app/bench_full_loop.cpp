@@ -3,7 +3,8 @@
 // 30 fps, PCL detector), split by stage: render (OSMesa + D435 model), detect, control (feature, vpServo, policy,
 // the loop's own work), dynamics (Simbody), video. Usage: bench_full_loop [CONFIG] [SECONDS] [--video]
 // Prints wall-clock seconds per stage and simulated seconds per wall-clock second, with and without video, and
-// how many frames the detector's search window served (camera option search_window; 0 in the config turns it off).
+// how many frames the detector's search window served (camera option search_window; 0 in the config turns it off)
+// and in how many the bore's cylinder was fitted (bore_check_every; 1 fits it at every frame).
 //
 // Issue 6 asks for 2x real time on one core: measure with
 //   taskset -c 0 build/bench/app/bench_full_loop config/paper_experiment_full.yaml 10
@@ -89,7 +90,7 @@ private:
 
 struct Stages {
   double total = 0, render = 0, detect = 0, dynamics = 0, video = 0, simulated = 0;
-  int frames = 0, windowed = 0, fallbacks = 0;
+  int frames = 0, windowed = 0, fallbacks = 0, boreFits = 0;
 };
 
 Stages runOnce(p2pvs::ServoConfig c, bool withVideo)
@@ -128,6 +129,7 @@ Stages runOnce(p2pvs::ServoConfig c, bool withVideo)
   s.frames = timedSensor.frames;
   s.windowed = timedSensor.windowed;
   s.fallbacks = timedSensor.fallbacks;
+  s.boreFits = d435->boreChecks();
   s.simulated = c.duration;
   return s;
 }
@@ -144,7 +146,8 @@ void print(const char *what, const Stages &s)
             << "  per frame: render " << 1000 * s.render / std::max(1, s.frames) << " ms, detect "
             << 1000 * s.detect / std::max(1, s.frames) << " ms over " << s.frames
             << " frames; search window: " << s.windowed << " found in it, " << s.fallbacks
-            << " sent to the full frame\n";
+            << " sent to the full frame; bore's cylinder fitted in " << s.boreFits
+            << " (camera option bore_check_every)\n";
 }
 
 } // namespace

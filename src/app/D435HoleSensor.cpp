@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "D435HoleSensor.h"
 
+#include <algorithm>
+
 namespace p2pvs
 {
 
@@ -23,8 +25,9 @@ HoleDetectorParams detectorParamsFor(const Scene &scene, const D435Config &d435)
 }
 
 D435HoleSensor::D435HoleSensor(const Scene &scene, const D435Config &d435, double fps,
-                               const HoleDetectorParams &detector)
-    : m_camera(d435.camera), m_d435(scene, d435.camera, d435.settings), m_detector(detector), m_period(1.0 / fps)
+                               const HoleDetectorParams &detector, int boreCheckEvery)
+    : m_camera(d435.camera), m_d435(scene, d435.camera, d435.settings), m_detector(detector), m_period(1.0 / fps),
+      m_boreCheckEvery(std::max(1, boreCheckEvery))
 {
   m_intrinsics = intrinsicsOf(m_camera);
   m_last.found = false;
@@ -46,8 +49,25 @@ HoleMeasurement D435HoleSensor::measure(const vpHomogeneousMatrix &wMc, double t
   params.expectedPosition.reset();
   if (m_last.found)
     params.expectedPosition = vpColVector((wMc.inverse() * m_last.wMc * m_last.cMh).getTranslationVector());
+  const bool boreWanted = params.fitBoreAxis;
+  const bool fitBore = boreWanted && !(m_boreNormal && m_framesSinceBoreCheck + 1 < m_boreCheckEvery);
+  params.fitBoreAxis = fitBore;
   m_detector.setParams(params);
   m_detection = m_detector.detect(m_capture.depth.mm, m_intrinsics);
+  params.fitBoreAxis = boreWanted;
+  m_detector.setParams(params);
+  if (m_detection.found && boreWanted) {
+    if (fitBore) {
+      ++m_boreChecks;
+      // Only a cylinder that was found tells whether the hole is normal to the wall; a fit that found none (too
+      // few of the bore's points in view, noise) leaves the last verdict as it was.
+      if (m_detection.boreFitted)
+        m_boreNormal = !m_detection.axisFromBore;
+      m_framesSinceBoreCheck = 0;
+    } else {
+      ++m_framesSinceBoreCheck;
+    }
+  }
   m_last.found = m_detection.found;
   m_last.cMh = m_detection.cMh;
   m_last.reason = m_detection.reason;

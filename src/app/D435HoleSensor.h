@@ -18,11 +18,18 @@ namespace p2pvs
   The full chain of the design card: at the camera's frame rate, an OSMesa render of the scene at the camera's true
   pose of that instant, the D435 model, and the PCL hole detector. Between frames the last measurement is returned
   with its stamp, for the loop to hold and correct by the robot's motion.
+
+  The bore's cylinder fit (HoleDetectorParams::fitBoreAxis) is most of a frame's detection, and the bore's tilt
+  against the wall is a property of the hole that does not change during a run: while the last cylinder found lies
+  along the wall's normal (the normal kept as the axis), each fit is followed by boreCheckEvery - 1 frames that
+  skip it and take the wall's normal, as that fit would have. Until a cylinder is found, and while the last one
+  found was tilted, the bore is fitted at every frame.
 */
 class D435HoleSensor : public HoleSensor
 {
 public:
-  D435HoleSensor(const Scene &scene, const D435Config &d435, double fps, const HoleDetectorParams &detector);
+  D435HoleSensor(const Scene &scene, const D435Config &d435, double fps, const HoleDetectorParams &detector,
+                 int boreCheckEvery = 1);
 
   HoleMeasurement measure(const vpHomogeneousMatrix &wMc, double t) override;
   std::string name() const override { return "d435"; }
@@ -34,6 +41,8 @@ public:
   const HoleDetection &lastDetection() const { return m_detection; }
   const CameraModel &camera() const { return m_camera; }
   int frames() const { return m_frames; }
+  //! Frames whose detection fitted the bore's cylinder.
+  int boreChecks() const { return m_boreChecks; }
 
 private:
   CameraModel m_camera;
@@ -43,6 +52,10 @@ private:
   double m_period;
   double m_nextFrame = 0;
   int m_frames = 0;
+  int m_boreCheckEvery;
+  int m_boreChecks = 0;
+  int m_framesSinceBoreCheck = 0;
+  bool m_boreNormal = false; //!< the last cylinder found on the bore lies along the wall's normal
   D435Capture m_capture;
   HoleDetection m_detection;
   HoleMeasurement m_last;

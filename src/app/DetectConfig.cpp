@@ -35,6 +35,7 @@ DetectConfig loadDetectConfigFile(const std::string &path, std::optional<unsigne
     camera.options->getInt("fps", 30, Bounds::positive()); // the servo's frame rate: one frame here
     // The servo's search window: one frame here, with no earlier one to predict the hole from.
     camera.options->getDouble("search_window", 3, Bounds::nonNegative());
+    camera.options->getInt("bore_check_every", 10, Bounds::positive()); // the servo's: every fit here
     c.render.d435 = loadD435(*camera.options, seed);
   } else
     c.render.d435 = loadD435(ConfigNode::loadString("{}", root.file()), seed);

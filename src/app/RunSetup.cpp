@@ -24,7 +24,7 @@ std::unique_ptr<HoleSensor> makeSensor(const ServoConfig &c)
   if (c.camera == "ideal")
     return std::make_unique<IdealHoleSensor>(c.wMh);
   if (c.camera == "d435")
-    return std::make_unique<D435HoleSensor>(c.scene, c.d435, c.cameraFps, servoDetectorParams(c));
+    return std::make_unique<D435HoleSensor>(c.scene, c.d435, c.cameraFps, servoDetectorParams(c), c.boreCheckEvery);
   throw ConfigError(c.file + ": key 'camera': '" + c.camera + "' is not available in this build");
 }
 

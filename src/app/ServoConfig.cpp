@@ -107,6 +107,7 @@ ServoConfig loadServoConfig(const ConfigNode &root)
     c.searchWindow = c.cameraOptions->getDouble("search_window", c.searchWindow, Bounds::nonNegative());
     if (c.searchWindow > 0 && c.searchWindow < 1)
       c.cameraOptions->fail("search_window", "0 (off) or at least 1 hole diameter (3 is the default)");
+    c.boreCheckEvery = c.cameraOptions->getInt("bore_check_every", c.boreCheckEvery, Bounds::positive());
     c.d435 = loadD435(*c.cameraOptions, c.seed);
   }
   root.finish();

@@ -59,6 +59,9 @@ struct ServoConfig {
   //! d435's search_window: the detector looks first around the predicted hole, in a window of half-size this many
   //! hole diameters (HoleDetectorParams::searchWindowDiameters); 0 = always the full frame
   double searchWindow = 3;
+  //! d435's bore_check_every: while the bore's cylinder says the hole is normal to the wall, it is fitted again
+  //! only every this many frames (the wall's normal is the axis in between); 1 = every frame
+  int boreCheckEvery = 10;
 };
 
 //! Robot and camera modes this build can run.

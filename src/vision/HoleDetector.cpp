@@ -231,6 +231,7 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
   if (params.fitBoreAxis) {
     std::string boreWhy;
     if (const std::optional<BoreAxis> b = fitBoreAxis(in, labels, K, *plane, mouth, params, boreWhy)) {
+      d.boreFitted = true;
       const double tilt = std::acos(std::clamp(b->axis.dot(plane->n), -1.0, 1.0));
       if (tilt > params.boreMinTiltDeg * M_PI / 180.0) {
         axis = b->axis;

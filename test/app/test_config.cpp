@@ -110,6 +110,8 @@ INSTANTIATE_TEST_SUITE_P(
                    "'camera.search_window'"},
         BrokenCase{"a search window smaller than the hole", "camera: ideal", "camera: {type: d435, search_window: 0.5}",
                    "'camera.search_window'"},
+        BrokenCase{"a bore check every zero frames", "camera: ideal", "camera: {type: d435, bore_check_every: 0}",
+                   "'camera.bore_check_every'"},
         BrokenCase{"a D435 option misspelt", "camera: ideal", "camera: {type: d435, nosie: false}", "'camera.nosie'"},
         BrokenCase{"not YAML", "servo:", "servo: [unclosed", "not valid YAML"}));
 

@@ -36,7 +36,8 @@ FullRun run(const p2pvs::ServoConfig &c, p2pvs::HoleSensor &sensor)
 
 std::unique_ptr<p2pvs::D435HoleSensor> d435(const p2pvs::ServoConfig &c)
 {
-  return std::make_unique<p2pvs::D435HoleSensor>(c.scene, c.d435, c.cameraFps, p2pvs::servoDetectorParams(c));
+  return std::make_unique<p2pvs::D435HoleSensor>(c.scene, c.d435, c.cameraFps, p2pvs::servoDetectorParams(c),
+                                                  c.boreCheckEvery);
 }
 
 // A board 0.25 m in front of the hole's mouth (on the camera's side), there only within [from, until).

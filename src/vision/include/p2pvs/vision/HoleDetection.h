@@ -36,6 +36,9 @@ struct HoleDetection {
   vpHomogeneousMatrix cMh;   //!< origin at the centre of the mouth, z_h into the wall; identity when not found
   double radius = 0;         //!< fitted mouth radius (m)
   bool axisFromBore = false; //!< z_h from a cylinder fit on the bore rather than the wall normal
+  //! A cylinder fitted the bore: its axis is z_h, or it lies within boreMinTiltDeg of the wall's normal, which is
+  //! kept. False when the fit was not tried or found no cylinder (z_h is then the wall's normal for want of one).
+  bool boreFitted = false;
   std::string boreNote;      //!< why the bore's cylinder was not used, when it was tried
 
   // Quality figures.
