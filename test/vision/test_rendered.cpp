@@ -11,6 +11,7 @@
 #include <p2pvs/sim/SimulatedD435.h>
 #include <p2pvs/vision/HoleDetector.h>
 
+#include "support/RenderedWall.h"
 #include "support/SyntheticDepth.h"
 
 using namespace p2pvs;
@@ -21,14 +22,7 @@ namespace
 //! A 1.2 m x 2 m styrofoam wall as in config/scene.yaml, the hole at its centre, a box of clutter in front.
 Scene paperScene(double tiltX = 0, bool secondHole = false)
 {
-  Scene s;
-  s.floor.enabled = false;
-  s.wall.width = 1.2;
-  s.wall.height = 2.0;
-  s.wall.thickness = 0.3;
-  Hole h;
-  h.wMh = holeOnWall(s.wall, 0, 0, tiltX, 0);
-  s.holes.push_back(h);
+  Scene s = test::renderedWall(tiltX);
   if (secondHole) {
     Hole d;
     d.wMh = holeOnWall(s.wall, 0.3, 0);
@@ -43,18 +37,6 @@ Scene paperScene(double tiltX = 0, bool secondHole = false)
   return s;
 }
 
-CameraIntrinsics intrinsics(const CameraModel &cam)
-{
-  CameraIntrinsics K;
-  K.fx = cam.intrinsics.get_px();
-  K.fy = cam.intrinsics.get_py();
-  K.cx = cam.intrinsics.get_u0();
-  K.cy = cam.intrinsics.get_v0();
-  K.width = static_cast<int>(cam.width);
-  K.height = static_cast<int>(cam.height);
-  return K;
-}
-
 struct Errors {
   bool found = false;
   double centreMm = 0, axisDeg = 0, ms = 0;
@@ -64,7 +46,7 @@ struct Errors {
 Errors detectAt(SimulatedD435 &camera, HoleDetector &detector, const Hole &hole, const vpHomogeneousMatrix &wMc)
 {
   const D435Capture shot = camera.capture(wMc, false);
-  const HoleDetection d = detector.detect(shot.depth.mm, intrinsics(d435Camera()));
+  const HoleDetection d = detector.detect(shot.depth.mm, test::detectorIntrinsics(d435Camera()));
   Errors e;
   e.found = d.found;
   e.ms = d.ms;
@@ -124,7 +106,7 @@ TEST(HoleDetectorRendered, ScanSubsetWithSmearing)
   settings.edgeSmearing = true;
   SimulatedD435 camera(scene, d435Camera(), settings);
   HoleDetector detector;
-  const CameraIntrinsics K = intrinsics(d435Camera());
+  const CameraIntrinsics K = test::detectorIntrinsics(d435Camera());
   int inView = 0, good = 0;
   double worst = 0;
   // 0.35 m, not 0.3: at 0.3 m the D435 model's minimum range (0.3 m) blanks the wall around the mouth as soon

@@ -14,6 +14,7 @@
 #include <p2pvs/sim/SimulatedD435.h>
 #include <p2pvs/vision/HoleDetector.h>
 
+#include "support/RenderedWall.h"
 #include "support/SyntheticDepth.h"
 
 using namespace p2pvs;
@@ -22,25 +23,6 @@ namespace
 {
 
 constexpr double kWindowDiameters = 3; // the servo's setting
-
-Scene wallScene()
-{
-  Scene s;
-  s.floor.enabled = false;
-  s.wall.width = 1.2;
-  s.wall.height = 2.0;
-  s.wall.thickness = 0.3;
-  Hole h;
-  h.wMh = holeOnWall(s.wall, 0, 0);
-  s.holes.push_back(h);
-  return s;
-}
-
-CameraIntrinsics intrinsics(const CameraModel &cam)
-{
-  return {cam.intrinsics.get_px(), cam.intrinsics.get_py(),     cam.intrinsics.get_u0(),
-          cam.intrinsics.get_v0(), static_cast<int>(cam.width), static_cast<int>(cam.height)};
-}
 
 vpColVector position(const vpHomogeneousMatrix &cMh, double dx = 0, double dy = 0)
 {
@@ -58,7 +40,7 @@ HoleDetection detect(const std::vector<std::uint16_t> &depth, const std::optiona
   p.expectedPosition = expected;
   p.searchWindowDiameters = windowDiameters;
   HoleDetector detector(p);
-  return detector.detect(depth, intrinsics(d435Camera()));
+  return detector.detect(depth, test::detectorIntrinsics(d435Camera()));
 }
 
 double axisAngleDeg(const vpHomogeneousMatrix &a, const vpHomogeneousMatrix &b)
@@ -116,7 +98,7 @@ constexpr double kAxisToleranceDeg = 0.5;
 
 TEST(HoleDetectorWindow, AgreesWithTheFullFrame)
 {
-  const Scene scene = wallScene();
+  const Scene scene = test::renderedWall();
   SimulatedD435 camera(scene);
   int compared = 0;
   for (double d : {0.4, 0.6, 0.8, 1.0})
@@ -159,12 +141,12 @@ TEST(HoleDetectorWindow, AgreesWithTheFullFrame)
 
 TEST(HoleDetectorWindow, CloudPathCropsTheSame)
 {
-  const Scene scene = wallScene();
+  const Scene scene = test::renderedWall();
   SimulatedD435 camera(scene);
   const vpHomogeneousMatrix wMc = scene.holes[0].wMh * test::scanPose(0.7, 0.1, 10, -10);
   const vpHomogeneousMatrix cMh = wMc.inverse() * scene.holes[0].wMh;
   const D435Capture shot = camera.capture(wMc, false);
-  const CameraIntrinsics K = intrinsics(d435Camera());
+  const CameraIntrinsics K = test::detectorIntrinsics(d435Camera());
   pcl::PointCloud<pcl::PointXYZ> cloud(K.width, K.height);
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (int v = 0; v < K.height; ++v)
@@ -190,7 +172,7 @@ TEST(HoleDetectorWindow, CloudPathCropsTheSame)
 
 TEST(HoleDetectorWindow, WrongPredictionFallsBackToTheFullFrame)
 {
-  const Scene scene = wallScene();
+  const Scene scene = test::renderedWall();
   SimulatedD435 camera(scene);
   const vpHomogeneousMatrix wMc = scene.holes[0].wMh * test::scanPose(0.6, 0, 0, 0);
   const vpHomogeneousMatrix cMh = wMc.inverse() * scene.holes[0].wMh;
@@ -209,9 +191,9 @@ TEST(HoleDetectorWindow, WrongPredictionFallsBackToTheFullFrame)
 
 TEST(HoleDetectorWindow, ClippedAtTheImageBorder)
 {
-  const Scene scene = wallScene();
+  const Scene scene = test::renderedWall();
   SimulatedD435 camera(scene);
-  const CameraIntrinsics K = intrinsics(d435Camera());
+  const CameraIntrinsics K = test::detectorIntrinsics(d435Camera());
   // Frontal at 0.6 m, the hole 40 px above the bottom edge and 50 px left of the right one: its 3-diameter
   // window (106 px half-size) runs off the image on two sides.
   const double z = 0.6, u = K.width - 50.0, v = K.height - 40.0;
@@ -232,7 +214,7 @@ TEST(HoleDetectorWindow, ClippedAtTheImageBorder)
 
 TEST(HoleDetectorWindow, UnusablePredictionSearchesTheFullFrame)
 {
-  const Scene scene = wallScene();
+  const Scene scene = test::renderedWall();
   SimulatedD435 camera(scene);
   const vpHomogeneousMatrix wMc = scene.holes[0].wMh * test::scanPose(0.6, 0, 0, 0);
   const D435Capture shot = camera.capture(wMc, false);
