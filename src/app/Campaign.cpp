@@ -84,9 +84,14 @@ ServoSummary runServoLoop(const ServoConfig &c, const std::function<void(const C
 
 } // namespace
 
+bool runsOnIdealKinematicLoop(const ServoConfig &servo, bool withLog)
+{
+  return !withLog && idealKinematicApplies(servo);
+}
+
 const char *campaignEngine(const ServoConfig &servo, bool withLog)
 {
-  return !withLog && idealKinematicApplies(servo) ? "ideal_kinematic" : "servo_loop";
+  return runsOnIdealKinematicLoop(servo, withLog) ? "ideal_kinematic" : "servo_loop";
 }
 
 CampaignRow runCampaignRun(const ServoConfig &servo, const CampaignConfig &campaign, int index,
@@ -99,8 +104,8 @@ CampaignRow runCampaignRun(const ServoConfig &servo, const CampaignConfig &campa
   ServoConfig c = servo;
   c.seed = row.seed;
   c.initialCMh = holePoseFromViewpoint(row.start);
-  const bool fast = std::string(campaignEngine(c, static_cast<bool>(onCycle))) == "ideal_kinematic";
-  const ServoSummary s = fast ? runIdealKinematic(c) : runServoLoop(c, onCycle);
+  const ServoSummary s =
+      runsOnIdealKinematicLoop(c, static_cast<bool>(onCycle)) ? runIdealKinematic(c) : runServoLoop(c, onCycle);
   if (summary)
     *summary = s;
   row.status = s.status;

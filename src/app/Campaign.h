@@ -50,10 +50,12 @@ struct CampaignRow {
 Viewpoint drawStart(const CampaignConfig &campaign, int index);
 
 /*!
-  The loop a run goes through: "ideal_kinematic" (IdealKinematicLoop: the ideal camera and the kinematic robot,
-  without per-cycle records) or "servo_loop" (ServoLoop: any camera and robot, and every run that writes a log).
-  The two agree to rounding (test_ideal_kinematic_loop), so a replay with its log gives the campaign's row.
+  The loop a run goes through: IdealKinematicLoop (the ideal camera and the kinematic robot, without per-cycle
+  records) when this is true, else ServoLoop (any camera and robot, and every run that writes a log). The two agree
+  to rounding (test_ideal_kinematic_loop), so a replay with its log gives the campaign's row.
 */
+bool runsOnIdealKinematicLoop(const ServoConfig &servo, bool withLog);
+//! That loop's name in summary.json's `engine`: "ideal_kinematic" or "servo_loop".
 const char *campaignEngine(const ServoConfig &servo, bool withLog);
 
 //! Runs one seeded servo run; `onCycle` sees every cycle (a replay writes its log from it).
