@@ -14,6 +14,7 @@
 #include "IdealKinematicLoop.h"
 #include "ParallelFor.h"
 #include "RunSetup.h"
+#include "ServoLog.h"
 #include "ServoLoop.h"
 
 namespace p2pvs
@@ -277,10 +278,7 @@ nlohmann::json summarizeCampaign(const std::vector<CampaignRow> &rows, const Ser
   j["replay"] = "p2pvs campaign CONFIG --replay INDEX --out DIR";
   j["tolerance"] = servo.tolerance;
   j["seed"] = campaign.seed;
-  j["robot"] = servo.robot;
-  j["camera"] = servo.camera;
-  j["form"] = toString(servo.form);
-  j["saturation"] = servo.saturation.type;
+  addRunSettings(j, servo);
   j["duration"] = servo.duration;
   return j;
 }

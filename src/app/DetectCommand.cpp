@@ -101,13 +101,10 @@ int report(const HoleDetection &d, const std::optional<vpHomogeneousMatrix> &tru
 
 int detectRendered(const DetectOptions &o)
 {
-  vpHomogeneousMatrix cMh;
-  try {
-    cMh = poseFromKukaString(o.cameraPose);
-  } catch (const std::invalid_argument &e) {
-    std::cerr << "error: --camera-pose: " << e.what() << std::endl;
+  const std::optional<vpHomogeneousMatrix> pose = cameraPoseArgument(o.cameraPose);
+  if (!pose)
     return 2;
-  }
+  const vpHomogeneousMatrix cMh = *pose;
   const DetectConfig config = loadDetectConfigFile(o.config, o.seed);
   const vpHomogeneousMatrix wMc = config.render.wMh * cMh.inverse();
   SimulatedD435 camera(config.render.scene, config.render.d435.camera, config.render.d435.settings);

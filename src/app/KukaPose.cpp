@@ -2,6 +2,7 @@
 #include "KukaPose.h"
 
 #include <cmath>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -46,6 +47,16 @@ vpHomogeneousMatrix poseFromKukaString(const std::string &text)
   if (values.size() != 6)
     throw std::invalid_argument("expected 6 comma-separated values x,y,z,a,b,c (m, deg), got '" + text + "'");
   return poseFromKuka(values);
+}
+
+std::optional<vpHomogeneousMatrix> cameraPoseArgument(const std::string &text)
+{
+  try {
+    return poseFromKukaString(text);
+  } catch (const std::invalid_argument &e) {
+    std::cerr << "error: --camera-pose: " << e.what() << std::endl;
+    return std::nullopt;
+  }
 }
 
 } // namespace p2pvs

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,5 +20,7 @@ std::array<double, 6> kukaFromPose(const vpHomogeneousMatrix &M);
 
 //! Parses "x,y,z,a,b,c" (the command line's form); throws std::invalid_argument naming what is wrong.
 vpHomogeneousMatrix poseFromKukaString(const std::string &text);
+//! A command's --camera-pose: the pose, or nullopt after telling stderr what is wrong with it.
+std::optional<vpHomogeneousMatrix> cameraPoseArgument(const std::string &text);
 
 } // namespace p2pvs

@@ -27,13 +27,10 @@ struct RenderOptions {
 int runRenderCommand(const RenderOptions &o)
 {
   const RenderConfig config = loadRenderConfigFile(o.config);
-  vpHomogeneousMatrix cMh;
-  try {
-    cMh = poseFromKukaString(o.cameraPose);
-  } catch (const std::invalid_argument &e) {
-    std::cerr << "error: --camera-pose: " << e.what() << std::endl;
+  const std::optional<vpHomogeneousMatrix> pose = cameraPoseArgument(o.cameraPose);
+  if (!pose)
     return 2;
-  }
+  const vpHomogeneousMatrix cMh = *pose;
   const vpHomogeneousMatrix wMc = config.wMh * cMh.inverse();
   std::filesystem::create_directories(o.out);
   SimulatedD435 camera(config.scene, config.d435.camera, config.d435.settings);

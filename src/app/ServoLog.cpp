@@ -55,6 +55,14 @@ void ServoLog::write(const CycleRecord &r, const std::vector<double> &extra)
   m_out << '\n';
 }
 
+void addRunSettings(nlohmann::json &j, const ServoConfig &c)
+{
+  j["form"] = toString(c.form);
+  j["saturation"] = c.saturation.type;
+  j["robot"] = c.robot;
+  j["camera"] = c.camera;
+}
+
 void writeSummaryJson(const std::string &path, const ServoSummary &s, const ServoConfig &c,
                       const nlohmann::json &robotDetails)
 {
@@ -99,10 +107,7 @@ void writeSummaryJson(const std::string &path, const ServoSummary &s, const Serv
   j["limit_violations"] = s.limitViolations;
   j["cycles_without_measurement"] = s.cyclesWithoutMeasurement;
   j["outliers_rejected"] = s.outliers;
-  j["form"] = toString(c.form);
-  j["saturation"] = c.saturation.type;
-  j["robot"] = c.robot;
-  j["camera"] = c.camera;
+  addRunSettings(j, c);
   if (!robotDetails.is_null())
     j[c.robot] = robotDetails;
   j["config"] = c.file;

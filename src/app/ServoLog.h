@@ -30,6 +30,9 @@ private:
   size_t m_extra = 0;
 };
 
+//! The settings a summary.json names its run by: form, saturation, robot, camera (servo and campaign summaries).
+void addRunSettings(nlohmann::json &j, const ServoConfig &c);
+
 //! summary.json, with the config's key figures beside the results.
 //! `robotDetails` (if not null) goes under the key of the robot's name.
 void writeSummaryJson(const std::string &path, const ServoSummary &s, const ServoConfig &c,
