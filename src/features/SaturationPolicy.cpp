@@ -1,12 +1,21 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include <p2pvs/features/SaturationPolicy.h>
 
+#include <cmath>
 #include <sstream>
 
 #include <visp3/core/vpException.h>
 
 namespace p2pvs
 {
+
+bool SaturationPolicy::anyNonFinite(const double *raw)
+{
+  for (unsigned int i = 0; i < 6; ++i)
+    if (!std::isfinite(raw[i]))
+      return true;
+  return false;
+}
 
 SaturationResult SaturationPolicy::applyThroughArrays(const vpColVector &raw, const char *policy)
 {

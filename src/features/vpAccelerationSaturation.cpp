@@ -87,8 +87,7 @@ p2pvs::SaturationResult vpAccelerationSaturation::apply(const vpColVector &raw)
 p2pvs::SaturationFlags vpAccelerationSaturation::applyTo(const double *raw, double *correction)
 {
   p2pvs::SaturationFlags f;
-  for (unsigned int i = 0; i < 6; ++i)
-    f.rejected = f.rejected || !std::isfinite(raw[i]);
+  f.rejected = anyNonFinite(raw);
   // One gain for both parts, the smaller of the two: the twist stays along -L^+ e, so the error falls along the
   // Gauss-Newton direction as with the beta policy, and each part keeps under its own speed and braking law.
   const double lambda = f.rejected ? 0.0 : std::min(gain(raw, 0, m_t), gain(raw, 3, m_r));

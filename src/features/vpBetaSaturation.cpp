@@ -53,8 +53,7 @@ p2pvs::SaturationResult vpBetaSaturation::apply(const vpColVector &raw)
 p2pvs::SaturationFlags vpBetaSaturation::applyTo(const double *raw, double *correction)
 {
   p2pvs::SaturationFlags f;
-  for (unsigned int i = 0; i < 6; ++i)
-    f.rejected = f.rejected || !std::isfinite(raw[i]);
+  f.rejected = anyNonFinite(raw);
   for (unsigned int i = 0; i < 6; ++i)
     correction[i] = f.rejected ? 0.0 : raw[i];
   if (f.rejected)

@@ -66,6 +66,8 @@ protected:
     vpException::dimensionError naming `policy`) and packs the arrays' result.
   */
   SaturationResult applyThroughArrays(const vpColVector &raw, const char *policy);
+  //! Whether a raw correction (6 values) holds a NaN or an Inf: what every policy rejects.
+  static bool anyNonFinite(const double *raw);
 
 public:
   //! The per-cycle correction (m, rad).
