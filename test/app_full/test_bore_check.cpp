@@ -95,6 +95,7 @@ TEST(BoreCheck, ATiltedBoreIsFittedAtEveryFrame)
   EXPECT_EQ(tenth.boreChecks, found);
   EXPECT_EQ(every.boreChecks, found);
   // Some frames' cylinder fits find no cylinder in the noise and fall back to the wall's normal, 12 degrees off
-  // (the servo's measurement tracker rejects those as axis jumps); most must follow the bore.
+  // (the servo's measurement tracker rejects those as axis jumps). This bound is not derived: it is a floor under
+  // what the detector does here (23 of 30 frames), a guard against the bore fit breaking, not a specification.
   EXPECT_GE(alongBore, 2 * found / 3);
 }
