@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "ClearOutside.h"
+#include "VectorClones.h"
 
 namespace p2pvs
 {
@@ -124,7 +125,7 @@ struct RowModel {
 // operand), so that the compiler turns them into vector code, here for AVX2 and for the baseline SSE2.
 
 //! Where the right imager sees pixels u0 .. u0 + n - 1 of a row: at column u - fx B / z; +inf where no surface.
-__attribute__((target_clones("avx2", "default"))) void rightColumns(const float *ideal, unsigned int u0, unsigned int n,
+P2PVS_VECTOR_CLONES void rightColumns(const float *ideal, unsigned int u0, unsigned int n,
                                                                     double fxB, double *uRight)
 {
   const double inf = std::numeric_limits<double>::infinity();
@@ -141,7 +142,7 @@ __attribute__((target_clones("avx2", "default"))) void rightColumns(const float 
   its right. The running minimum makes a row serial; four rows side by side fill a vector, and the chain is one
   vector minimum a pixel of four rows.
 */
-__attribute__((target_clones("avx2", "default"))) void shadowScan(const double *const uRight[4], unsigned int n,
+P2PVS_VECTOR_CLONES void shadowScan(const double *const uRight[4], unsigned int n,
                                                                   std::uint8_t *const shadowed[4])
 {
   typedef double v4d __attribute__((vector_size(32)));
@@ -160,7 +161,7 @@ __attribute__((target_clones("avx2", "default"))) void shadowScan(const double *
   What the sensor reports on columns [u0, u1) of row v: z is the depth it reads there (the ideal one, or the
   smeared one), uRight and shadowed the row's geometry, all three indexed from u0.
 */
-__attribute__((target_clones("avx2", "default"))) void measureRow(const RowModel &m, unsigned int v, unsigned int u0,
+P2PVS_VECTOR_CLONES void measureRow(const RowModel &m, unsigned int v, unsigned int u0,
                                                                   unsigned int u1, const float *z, const double *uRight,
                                                                   const std::uint8_t *shadowed, std::uint16_t *out)
 {
@@ -174,7 +175,7 @@ __attribute__((target_clones("avx2", "default"))) void measureRow(const RowModel
     const bool hidden = (m.leftBand & (uRight[k] < -0.5)) | (m.stereoShadow & (shadowed[k] != 0));
     const bool seen = (ideal[u0 + k] > 0) & (zs > 0) & !hidden;
     const bool inRange = (measured >= m.minRange) & (measured <= m.maxRange); // false for a NaN
-    const double mm = seen & inRange ? measured * 1000.0 + 0.5 : 0.0;         // measured > 0: rounds to nearest
+    const double mm = (seen & inRange) ? measured * 1000.0 + 0.5 : 0.0;         // measured > 0: rounds to nearest
     o[k] = static_cast<std::uint16_t>(static_cast<std::int32_t>(mm));
   }
 }

@@ -11,6 +11,7 @@
 
 #include "ClearOutside.h"
 #include "GlApi.h"
+#include "VectorClones.h"
 
 namespace p2pvs
 {
@@ -51,7 +52,7 @@ void projection(const CameraModel &cam, GLdouble out[16])
   nearest face is a back face (stencil 1: the camera looks from inside matter). Element-wise, without a branch:
   vector code.
 */
-__attribute__((target_clones("avx2", "default"))) void depthRow(const GLuint *raw, unsigned int n, float *out)
+P2PVS_VECTOR_CLONES void depthRow(const GLuint *raw, unsigned int n, float *out)
 {
   const double f = OsmesaRenderer::farPlane, nr = OsmesaRenderer::nearPlane, scale = 1.0 / 16777215.0;
   for (unsigned int i = 0; i < n; ++i) {
