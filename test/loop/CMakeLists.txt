@@ -11,6 +11,8 @@ p2pvs_add_test(test_loop_fast SOURCES test_ideal_kinematic_loop.cpp LIBS p2pvs_c
 add_test(NAME loop_example_paper_experiment COMMAND loop_paper_experiment)
 set_tests_properties(loop_example_paper_experiment PROPERTIES TIMEOUT 120)
 p2pvs_add_test(test_loop_campaign_threads SOURCES test_campaign_threads.cpp LIBS p2pvs_config TIMEOUT 300 LABELS threads)
+# The NEES test (2000 seeded runs, suite HolePoseFilterNees) takes 0.7 s of CPU in Release but 35 s under
+# AddressSanitizer: it is left out of `fast`, the sanitizer lane's label, and runs in the Release lane.
 p2pvs_add_test(test_hole_pose_filter SOURCES test_chi_square.cpp test_hole_pose_filter.cpp LIBS p2pvs_loop TIMEOUT 120
-               LABELS fast)
+               TEST_LABELS "fast:^(ChiSquare|HolePoseFilter)\\.")
 p2pvs_add_test(test_measurement_filter SOURCES test_measurement_filter.cpp LIBS p2pvs_config LABELS fast)

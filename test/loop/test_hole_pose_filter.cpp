@@ -59,7 +59,7 @@ Band meanNeesBand(int n, double dof)
 
 } // namespace
 
-TEST(HolePoseFilter, ErrorIsConsistentWithItsCovariance)
+TEST(HolePoseFilterNees, ErrorIsConsistentWithItsCovariance)
 {
   // 2000 seeded runs of 3 s at 30 fps, the camera approaching and swaying, the hole drifting as the model says:
   // at every frame, the NEES averaged over the runs must lie in its 95% band, as it does for a right covariance.
