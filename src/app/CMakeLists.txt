@@ -12,10 +12,13 @@ add_library(p2pvs_app STATIC
   Plots.cpp
   Progress.cpp
   RenderCommand.cpp
+  RsiControllerCommand.cpp
+  RsiJson.cpp
   Scan.cpp
   ScanCommand.cpp
   ServoCommand.cpp
   ServoLog.cpp
+  StopSignal.cpp
   video/DepthPanel.cpp
   video/FrameComposer.cpp
   video/OutsideView.cpp

@@ -12,7 +12,9 @@
 #include <p2pvs/loop/ServoLoop.h>
 
 #include "Plots.h"
+#include "RsiJson.h"
 #include "ServoLog.h"
+#include "StopSignal.h"
 #include "video/ServoVideo.h"
 
 namespace p2pvs
@@ -55,7 +57,20 @@ int runServoCommand(const ServoOptions &o)
   std::unique_ptr<VideoRecorder> video = makeServoVideo(o.video, o.out, config, rig);
   if (video && rig.setCoverage) // the video shows the whole depth frame, not the detector's window of it
     rig.setCoverage(D435Coverage::WholeImage);
+  if (rig.setStopRequest) // Ctrl-C: zero corrections until the controller stops
+    rig.setStopRequest(&installStopSignals());
+  if (rig.connect) {
+    std::cout << "kuka_rsi: listening, waiting for the controller's first telegram" << std::endl;
+    const std::string why = rig.connect();
+    if (rig.rsiReport && !rig.rsiReport().realtime.ok)
+      std::cout << "kuka_rsi: " << rig.rsiReport().realtime.message << std::endl;
+    if (!why.empty()) {
+      std::cerr << "error: " << why << "\n";
+      return 4;
+    }
+  }
   ServoSummary summary;
+  std::optional<KukaRsiReport> rsiReport;
   {
     ServoLog log((std::filesystem::path(o.out) / "log.csv").string(), rig.logColumns);
     ServoLoop loop(config, *rig.robot, *rig.sensor);
@@ -74,11 +89,27 @@ int runServoCommand(const ServoOptions &o)
         video->observe(r);
       }
     });
+    if (rig.rsiReport) {
+      rsiReport = rig.rsiReport();
+      // Done with the link: the robot answers the telegram still pending with zero, so that a controller holding
+      // the last correction (HOLDON) holds nothing while this process writes its files.
+      rig.robot.reset();
+    }
   } // the log is complete on disk before the plots read it
   const std::optional<JointsReport> joints =
       rig.joints ? std::optional<JointsReport>(rig.joints->report()) : std::nullopt;
-  writeSummaryJson((std::filesystem::path(o.out) / "summary.json").string(), summary, config, joints);
+  const std::string summaryPath = (std::filesystem::path(o.out) / "summary.json").string();
+  writeSummaryJson(summaryPath, summary, config, joints);
+  if (rsiReport)
+    addToJsonFile(summaryPath, "rsi", kukaRsiReportJson(*rsiReport));
   printSummary(summary, config);
+  if (rsiReport) {
+    const rsi::LinkStatistics &l = rsiReport->link;
+    std::cout << "  kuka_rsi: " << l.telegrams << " telegrams, " << l.replies << " replies, latency p50 "
+              << 1e6 * l.latency.p50 << " us, p99 " << 1e6 * l.latency.p99 << " us, max " << 1e6 * l.latency.max
+              << " us; " << l.lateReplies << " late, " << l.rejected << " rejected, " << l.wrongSender
+              << " from a wrong sender; controller's Delay +" << l.controllerDelayIncrease() << "\n";
+  }
   if (joints) {
     std::cout << "  " << robotName(config.robot) << ": measured max speeds " << summary.maxMeasuredVNorm << " m/s, "
               << vpMath::deg(summary.maxMeasuredWNorm) << " deg/s; joint limit "
@@ -92,6 +123,9 @@ int runServoCommand(const ServoOptions &o)
     std::cerr << "error: the plots could not be made (scripts/plot_servo.py with /usr/bin/python3 and matplotlib)\n";
     return 3;
   }
+  // On a real robot a run that ended early (link lost, cap, Ctrl-C) is an error a script must see.
+  if (rsiReport && summary.status != "ok")
+    return 4;
   return 0;
 }
 

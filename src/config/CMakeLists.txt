@@ -7,6 +7,7 @@ add_library(p2pvs_config STATIC
   DetectConfig.cpp
   IntervalReader.cpp
   Kr120Config.cpp
+  RsiConfig.cpp
   ScanConfig.cpp
   SceneConfig.cpp
   ServoConfig.cpp

@@ -5,6 +5,7 @@
 
 #include <p2pvs/config/IntervalReader.h>
 #include <p2pvs/config/Kr120Config.h>
+#include <p2pvs/config/RsiConfig.h>
 #include <p2pvs/config/SceneConfig.h>
 #include <p2pvs/loop/Kr120Rig.h>
 #include <p2pvs/loop/KukaPose.h>
@@ -79,12 +80,14 @@ MeasurementSettings readMeasurement(const ConfigNode &meas, const CameraSpec &ca
 
 RobotSpec readRobot(const ConfigNode &root, const RunSpec &c)
 {
-  const ConfigNode::Mode robot = root.mode("robot", "kinematic", {"kinematic", "kr120"});
+  const ConfigNode::Mode robot = root.mode("robot", "kinematic", {"kinematic", "kr120", "kuka_rsi"});
   const ConfigNode &o = *robot.options;
   if (robot.type == "kinematic") {
     o.finish(); // a mode without options must not silently accept any
     return KinematicSpec{};
   }
+  if (robot.type == "kuka_rsi")
+    return readKukaRsi(o, c.tau);
   const std::string file = o.getString("config", std::string("kr120r2500pro.yaml"));
   o.finish();
   Kr120Spec k{loadKr120ParamsNamedIn(root.file(), file)};

@@ -1,6 +1,11 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 # The closed loop and its parts, fed by a typed RunSpec: no YAML, command line, JSON or video.
 add_library(p2pvs_loop STATIC
+  AsyncHoleSensor.cpp
+  KukaRsiRobot.cpp
+  Kr120RsiPlant.cpp
+  RsiControllerRig.cpp
+  RsiPose.cpp
   Campaign.cpp
   ChiSquare.cpp
   ConvergenceTracker.cpp
@@ -18,5 +23,5 @@ add_library(p2pvs_loop STATIC
   Viewpoint.cpp
 )
 target_include_directories(p2pvs_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(p2pvs_loop PUBLIC p2pvs_features p2pvs_sim p2pvs_vision)
+target_link_libraries(p2pvs_loop PUBLIC p2pvs_features p2pvs_sim p2pvs_vision p2pvs_rsi)
 target_compile_options(p2pvs_loop PRIVATE -Wall -Wextra)

@@ -3,7 +3,9 @@
 
 #include <p2pvs/sim/KinematicRobot.h>
 
+#include <p2pvs/loop/AsyncHoleSensor.h>
 #include <p2pvs/loop/D435HoleSensor.h>
+#include <p2pvs/loop/KukaRsiRobot.h>
 
 namespace p2pvs
 {
@@ -27,6 +29,21 @@ void addRobot(Rig &rig, const RunSpec &c, const Kr120Spec &k)
   rig.robot = std::move(kr);
 }
 
+void addRobot(Rig &rig, const RunSpec &c, const KukaRsiSpec &k)
+{
+  auto robot = std::make_unique<KukaRsiRobot>(k, c.tau, c.vMax, c.wMax);
+  KukaRsiRobot *r = robot.get();
+  rig.logColumns = {"ipoc", "rk_x", "rk_y", "rk_z", "rk_a", "rk_b", "rk_c"};
+  rig.logValues = [r](std::vector<double> &out) {
+    const rsi::XyzAbc &rk = r->lastCorrection();
+    out.insert(out.end(), {static_cast<double>(r->lastIpoc()), rk.x, rk.y, rk.z, rk.a, rk.b, rk.c});
+  };
+  rig.connect = [r]() { return r->connect(); };
+  rig.setStopRequest = [r](const std::atomic<bool> *stop) { r->setStopRequest(stop); };
+  rig.rsiReport = [r]() { return r->report(); };
+  rig.robot = std::move(robot);
+}
+
 void addSensor(Rig &rig, const RunSpec &c, const IdealCameraSpec &)
 {
   rig.sensor = std::make_unique<IdealHoleSensor>(c.wMh);
@@ -35,6 +52,12 @@ void addSensor(Rig &rig, const RunSpec &c, const IdealCameraSpec &)
 void addSensor(Rig &rig, const RunSpec &c, const D435CameraSpec &d)
 {
   auto sensor = std::make_unique<D435HoleSensor>(c.scene, d.d435, d.fps, servoDetectorParams(c, d), d.boreCheckEvery);
+  if (kukaRsiOf(c)) {
+    // On a controller's clock a reply never waits on a render or a detection: the vision thread does them. The
+    // sensor's frames are then the thread's alone, so no hook reads them.
+    rig.sensor = std::make_unique<AsyncHoleSensor>(std::move(sensor));
+    return;
+  }
   D435HoleSensor *s = sensor.get();
   rig.depth = [s]() { return DepthView{&s->lastCapture().depth, &s->camera()}; };
   rig.sensorCounters = [s]() { return SensorCounters{s->frames(), s->boreChecks()}; };

@@ -17,7 +17,8 @@ template <class... F> Overloaded(F...) -> Overloaded<F...>;
 const char *robotName(const RobotSpec &robot)
 {
   return std::visit(Overloaded{[](const KinematicSpec &) { return "kinematic"; },
-                               [](const Kr120Spec &) { return "kr120"; }},
+                               [](const Kr120Spec &) { return "kr120"; },
+                               [](const KukaRsiSpec &) { return "kuka_rsi"; }},
                     robot);
 }
 

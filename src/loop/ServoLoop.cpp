@@ -145,6 +145,10 @@ ServoSummary ServoLoop::run(const std::function<void(const CycleRecord &)> &onCy
       const RobotStepReport report = m_robot.step(rec.toolTwist, c.tau);
       if (!report.ok)
         rec.robotMessage = report.reason;
+      if (const std::string end = m_robot.endRun(); !end.empty()) {
+        sum.status = end;
+        lastCycle = true;
+      }
       rec.measuredTwist = m_robot.measuredToolTwist();
     } else {
       rec.measuredTwist = vpColVector(6, 0.0);

@@ -10,6 +10,7 @@ add_library(p2pvs_rsi
   Realtime.cpp
   RsiEndpoint.cpp
   RigidTransform.cpp
+  CorrectionLimiter.cpp
   SimulatedController.cpp
 )
 target_include_directories(p2pvs_rsi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

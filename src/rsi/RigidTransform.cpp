@@ -108,4 +108,34 @@ double RigidTransform::translationNorm() const
   return std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
 }
 
+RigidTransform exponentialMap(const double twist[6], double dt)
+{
+  const double u[3] = {twist[3] * dt, twist[4] * dt, twist[5] * dt};
+  const double v[3] = {twist[0] * dt, twist[1] * dt, twist[2] * dt};
+  const double th2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2], th = std::sqrt(th2);
+  // sin(th)/th, (1-cos th)/th^2, (th-sin th)/th^3, by their series below 1e-4 rad
+  double s, c, m;
+  if (th < 1e-4) {
+    s = 1 - th2 / 6;
+    c = 0.5 - th2 / 24;
+    m = 1.0 / 6 - th2 / 120;
+  } else {
+    s = std::sin(th) / th;
+    c = (1 - std::cos(th)) / th2;
+    m = (th - std::sin(th)) / (th2 * th);
+  }
+  RigidTransform T;
+  const double K[3][3] = {{0, -u[2], u[1]}, {u[2], 0, -u[0]}, {-u[1], u[0], 0}};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double uu = u[i] * u[j];
+      // R = cos th I + sin th/th K + (1-cos th)/th^2 u u^T ; V = s I + c K + m u u^T
+      const double id = i == j ? 1.0 : 0.0;
+      T.r[i][j] = (1 - c * th2) * id + s * K[i][j] + c * uu;
+      const double V = s * id + c * K[i][j] + m * uu;
+      T.t[i] += V * v[j] * 1000; // mm
+    }
+  return T;
+}
+
 } // namespace p2pvs::rsi

@@ -93,6 +93,39 @@ bool RsiEndpoint::fromController(const sockaddr_in &from) const
 
 CycleStatus RsiEndpoint::serveOnce(const CorrectionHandler &handler, double maxWait)
 {
+  const CycleStatus status = receive(maxWait);
+  if (status != CycleStatus::Received)
+    return status;
+  XyzAbc correction;
+  bool refused = false;
+  try {
+    correction = handler ? handler(m_pending) : XyzAbc{};
+  } catch (...) {
+    // The controller still gets its reply in time; a zero correction is the safe one.
+    correction = XyzAbc{};
+    refused = true;
+  }
+  m_hasPending = false;
+  reply(correction, refused, m_pending, m_pendingFrom, m_pendingAt);
+  return CycleStatus::Replied;
+}
+
+bool RsiEndpoint::replyPending(const XyzAbc &correction)
+{
+  if (!m_hasPending)
+    return false;
+  m_hasPending = false;
+  reply(correction, false, m_pending, m_pendingFrom, m_pendingAt);
+  return true;
+}
+
+CycleStatus RsiEndpoint::receive(double maxWait)
+{
+  if (m_hasPending) {
+    m_hasPending = false;
+    std::lock_guard<std::mutex> lock(m_mutex);
+    ++m_stats.superseded;
+  }
   const auto linkCheck = [&]() {
     if (m_state.load() != LinkState::Up || seconds(Clock::now() - m_lastTelegram) < m_options.linkLostAfter)
       return false;
@@ -159,24 +192,20 @@ CycleStatus RsiEndpoint::serveOnce(const CorrectionHandler &handler, double maxW
     return CycleStatus::Error;
   if (!have)
     return CycleStatus::Rejected;
-  reply(handler, candidate, to, receivedAt);
-  return CycleStatus::Replied;
+  m_pending = candidate;
+  m_pendingFrom = to;
+  m_pendingAt = receivedAt;
+  m_hasPending = true;
+  return CycleStatus::Received;
 }
 
-void RsiEndpoint::reply(const CorrectionHandler &handler, const RobotTelegram &telegram, const sockaddr_in &to,
+void RsiEndpoint::reply(XyzAbc correction, bool refused, const RobotTelegram &telegram, const sockaddr_in &to,
                         Clock::time_point received)
 {
   SensorReply s;
   s.type = m_type;
   s.ipoc = telegram.ipoc;
-  bool refused = false;
-  try {
-    s.rkorr = handler ? handler(telegram) : XyzAbc{};
-  } catch (...) {
-    // The controller still gets its reply in time; a zero correction is the safe one.
-    s.rkorr = XyzAbc{};
-    refused = true;
-  }
+  s.rkorr = correction;
   WriteResult w = writeSensorReply(s, m_out.data(), m_out.size(), m_options.decimals);
   if (!w.ok()) {
     refused = true;

@@ -15,8 +15,6 @@ namespace
 {
 
 constexpr double kPi = 3.14159265358979323846;
-//! Relative margin under the per-cycle limits (see onTelegram).
-constexpr double kLimitMargin = 1e-4;
 
 vpHomogeneousMatrix toHomogeneous(const XyzAbc &p)
 {
@@ -34,42 +32,15 @@ bool finite6(const double v[6])
 
 } // namespace
 
-namespace p2pvs::rsi
+namespace
 {
-
-RigidTransform exponentialMap(const double twist[6], double dt)
+CorrectionLimits limitsOf(const vpRobotKukaRsi::Options &o)
 {
-  const double u[3] = {twist[3] * dt, twist[4] * dt, twist[5] * dt};
-  const double v[3] = {twist[0] * dt, twist[1] * dt, twist[2] * dt};
-  const double th2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2], th = std::sqrt(th2);
-  // sin(th)/th, (1-cos th)/th^2, (th-sin th)/th^3, by their series below 1e-4 rad
-  double s, c, m;
-  if (th < 1e-4) {
-    s = 1 - th2 / 6;
-    c = 0.5 - th2 / 24;
-    m = 1.0 / 6 - th2 / 120;
-  } else {
-    s = std::sin(th) / th;
-    c = (1 - std::cos(th)) / th2;
-    m = (th - std::sin(th)) / (th2 * th);
-  }
-  RigidTransform T;
-  const double K[3][3] = {{0, -u[2], u[1]}, {u[2], 0, -u[0]}, {-u[1], u[0], 0}};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const double uu = u[i] * u[j];
-      // R = cos th I + sin th/th K + (1-cos th)/th^2 u u^T ; V = s I + c K + m u u^T
-      const double id = i == j ? 1.0 : 0.0;
-      T.r[i][j] = (1 - c * th2) * id + s * K[i][j] + c * uu;
-      const double V = s * id + c * K[i][j] + m * uu;
-      T.t[i] += V * v[j] * 1000; // mm
-    }
-  return T;
+  return {o.maxTranslationVelocity, o.maxRotationVelocity, o.maxCumulativeTranslation, o.maxCumulativeRotation};
 }
+} // namespace
 
-} // namespace p2pvs::rsi
-
-vpRobotKukaRsi::vpRobotKukaRsi(const Options &options) : m_options(options)
+vpRobotKukaRsi::vpRobotKukaRsi(const Options &options) : m_options(options), m_limiter(limitsOf(options))
 {
   nDof = 6;
   maxTranslationVelocity = options.maxTranslationVelocity;
@@ -124,33 +95,11 @@ XyzAbc vpRobotKukaRsi::onTelegram(const RobotTelegram &telegram)
   const bool fresh = std::chrono::duration<double>(now - m_twistTime).count() <= m_options.twistTimeout;
   if (m_velocityControl && fresh && finite6(m_twist))
     std::copy(m_twist, m_twist + 6, v);
-  // One scale for the whole twist, so the direction is kept within v_max and w_max.
-  const double nv = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  const double nw = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5]);
-  // The limits less a margin far above the writer's rounding (5e-7 mm or degree per value), so that the RKorr the
-  // controller reads, rounded to six decimals, is still within v_max tau and w_max tau.
-  const double vLimit = m_options.maxTranslationVelocity * (1 - kLimitMargin);
-  const double wLimit = m_options.maxRotationVelocity * (1 - kLimitMargin);
-  double scale = 1;
-  if (nv > vLimit)
-    scale = std::min(scale, vLimit / nv);
-  if (nw > wLimit)
-    scale = std::min(scale, wLimit / nw);
-  for (double &x : v)
-    x *= scale;
-
-  const RigidTransform step = exponentialMap(v, tau);
-  XyzAbc k = step.toXyzAbc();
-  const RigidTransform next = m_cumulative * step;
-  const bool finite = std::isfinite(k.x + k.y + k.z + k.a + k.b + k.c);
-  if (!finite || next.translationNorm() > m_options.maxCumulativeTranslation * 1000 ||
-      next.rotationAngle() > m_options.maxCumulativeRotation * 180 / kPi) {
-    if (finite && (nv > 0 || nw > 0))
-      m_capReached = true;
-    k = XyzAbc{};
-  } else {
-    m_cumulative = next;
-  }
+  // Within v_max tau and w_max tau, never a non-finite number, the cumulative cap: the limiter's rules.
+  const LimitedCorrection limited = m_limiter.next(v, tau);
+  const XyzAbc k = limited.rkorr;
+  if (limited.outcome == CorrectionOutcome::CapReached)
+    m_capReached = true;
   m_lastCorrection = k;
   m_cycleDone.notify_all();
   return k;

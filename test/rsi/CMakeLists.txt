@@ -8,7 +8,7 @@ p2pvs_add_test(test_rsi_telegram
   LIBS p2pvs_rsi)
 p2pvs_add_test(test_rsi_link
   SOURCES test_endpoint.cpp test_simulated_controller.cpp test_link_faults.cpp test_endpoint_fuzz.cpp
-          test_controller_files.cpp
+          test_controller_files.cpp test_correction_limiter.cpp
   LIBS p2pvs_rsi)
 
 p2pvs_add_test(test_rsi_robot
@@ -42,3 +42,11 @@ endif()
 
 # Its own executable: it replaces the global operator new to count allocations.
 p2pvs_add_test(test_rsi_no_allocation SOURCES test_no_allocation.cpp LIBS p2pvs_rsi)
+
+# `p2pvs servo` (robot kuka_rsi) against `p2pvs rsi-controller`: two processes on loopback, in real time (4 ms).
+if(TARGET p2pvs)
+  p2pvs_add_test(test_rsi_two_process SOURCES test_rsi_two_process.cpp LIBS p2pvs_app
+                 TIMEOUT 200)
+  target_compile_definitions(test_rsi_two_process PRIVATE P2PVS_EXE="$<TARGET_FILE:p2pvs>")
+  add_dependencies(test_rsi_two_process p2pvs)
+endif()

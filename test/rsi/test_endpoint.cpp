@@ -204,3 +204,39 @@ TEST(RsiEndpoint, FollowsARestartedIpocCountAfterThreeOlderTelegramsInARow)
   EXPECT_EQ(s.stale, 2u);
   EXPECT_EQ(s.ipocResyncs, 1u);
 }
+
+TEST(RsiEndpoint, ReceiveHoldsTheTelegramUntilReplyPendingAnswersIt)
+{
+  HandController c;
+  EXPECT_EQ(c.endpoint->pending(), nullptr);
+  EXPECT_FALSE(c.endpoint->replyPending(XyzAbc{}));
+  c.send(robTelegram(1000, 42.0));
+  ASSERT_EQ(c.endpoint->receive(1.0), CycleStatus::Received);
+  ASSERT_NE(c.endpoint->pending(), nullptr);
+  EXPECT_DOUBLE_EQ(c.endpoint->pending()->rist.x, 42.0);
+  EXPECT_EQ(c.reply(0.05), ""); // nothing is sent before the caller answers
+  ASSERT_TRUE(c.endpoint->replyPending(XyzAbc{0.1, 0, 0, 0, 0, 0.02}));
+  const auto r = parseSensorReply(c.reply());
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r.telegram.ipoc, 1000u);
+  EXPECT_DOUBLE_EQ(r.telegram.rkorr.x, 0.1);
+  EXPECT_EQ(c.endpoint->pending(), nullptr);
+
+  // A non-finite correction is replaced by zero and counted; a telegram left unanswered is dropped when the next
+  // one is received.
+  c.send(robTelegram(1004));
+  ASSERT_EQ(c.endpoint->receive(1.0), CycleStatus::Received);
+  ASSERT_TRUE(c.endpoint->replyPending(XyzAbc{std::nan(""), 0, 0, 0, 0, 0}));
+  const auto z = parseSensorReply(c.reply());
+  ASSERT_TRUE(z.ok());
+  EXPECT_EQ(z.telegram.rkorr.x, 0);
+  c.send(robTelegram(1008));
+  ASSERT_EQ(c.endpoint->receive(1.0), CycleStatus::Received);
+  c.send(robTelegram(1012));
+  ASSERT_EQ(c.endpoint->receive(1.0), CycleStatus::Received);
+  EXPECT_EQ(c.endpoint->pending()->ipoc, 1012u);
+  const LinkStatistics s = c.endpoint->statistics();
+  EXPECT_EQ(s.refusedCorrections, 1u);
+  EXPECT_EQ(s.superseded, 1u);
+  EXPECT_EQ(s.replies, 2u);
+}

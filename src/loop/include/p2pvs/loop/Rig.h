@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -19,6 +20,7 @@
 #include "RigError.h"
 #include <p2pvs/loop/D435Coverage.h>
 #include <p2pvs/loop/Kr120Rig.h>
+#include <p2pvs/loop/KukaRsiRobot.h>
 #include <p2pvs/loop/RunSpec.h>
 
 namespace p2pvs
@@ -54,6 +56,12 @@ struct Rig {
   std::function<void(std::function<std::vector<Primitive>(double t)>)> setMovingPrimitives;
   //! How much of each frame is rendered (rendered cameras): WholeImage when the whole depth is wanted (a video).
   std::function<void(D435Coverage)> setCoverage;
+  //! Robots on a link (kuka_rsi): waits for the controller before the loop starts; empty: up, else why not.
+  std::function<std::string()> connect;
+  //! Robots on a link: the flag (a signal handler's) on which they stop sending corrections.
+  std::function<void(const std::atomic<bool> *)> setStopRequest;
+  //! Robots on a link: what they sent and the link statistics.
+  std::function<KukaRsiReport()> rsiReport;
 };
 
 /*!

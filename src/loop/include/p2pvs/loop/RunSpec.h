@@ -13,6 +13,7 @@
 #include <p2pvs/sim/Scene.h>
 
 #include <p2pvs/loop/MeasurementTracker.h>
+#include <p2pvs/rsi/RsiEndpoint.h>
 
 namespace p2pvs
 {
@@ -34,8 +35,20 @@ struct Kr120Spec {
   Kr120Params params; //!< read once, when the config is loaded
 };
 
+/*!
+  `robot: {type: kuka_rsi, ...}`: a KUKA controller over RSI (docs/rsi.md). The loop runs on the controller's clock,
+  one telegram one cycle; the tool pose is RIst, each cycle's twist goes back as a `#RELATIVE` RKorr in the tool
+  frame. The endpoint's cyclePeriod is the servo's tau.
+*/
+struct KukaRsiSpec {
+  rsi::EndpointOptions endpoint; //!< where to listen, the controller, SENTYPE, late-reply and link-lost times
+  double periodTolerance = 0.25; //!< the telegrams' median period may differ from tau by this fraction of tau
+  double maxCumulativeTranslation = 0.5;             //!< m, cap on the summed corrections' translation
+  double maxCumulativeRotation = 1.5707963267948966; //!< rad (90 deg), cap on their rotation angle
+};
+
 //! The robot of a run: the `robot` key.
-using RobotSpec = std::variant<KinematicSpec, Kr120Spec>;
+using RobotSpec = std::variant<KinematicSpec, Kr120Spec, KukaRsiSpec>;
 
 //! `camera: ideal`: the true cMh at every cycle, no rendering.
 struct IdealCameraSpec {
@@ -106,7 +119,7 @@ struct RunSpec {
   Scene scene; //!< the wall, its hole(s) and clutter around wMh (for the d435 camera and the video)
 };
 
-//! The names the config and the logs use for the alternatives: "kinematic" or "kr120".
+//! The names the config and the logs use for the alternatives: "kinematic", "kr120" or "kuka_rsi".
 const char *robotName(const RobotSpec &robot);
 //! "ideal" or "d435".
 const char *cameraName(const CameraSpec &camera);
@@ -117,6 +130,11 @@ const char *policyName(const PolicySpec &policy);
 inline const D435CameraSpec *d435Of(const RunSpec &spec)
 {
   return std::get_if<D435CameraSpec>(&spec.camera);
+}
+//! The kuka_rsi robot's spec, or nullptr for another robot.
+inline const KukaRsiSpec *kukaRsiOf(const RunSpec &spec)
+{
+  return std::get_if<KukaRsiSpec>(&spec.robot);
 }
 //! The acceleration policy's spec, or nullptr for another policy.
 inline const AccelerationPolicySpec *accelerationOf(const RunSpec &spec)

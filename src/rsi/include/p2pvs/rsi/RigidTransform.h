@@ -29,4 +29,12 @@ struct RigidTransform {
   double translationNorm() const;
 };
 
+/*!
+  The displacement of a constant twist (m/s, rad/s) over `dt` s, in mm: ViSP's vpExponentialMap::direct in plain
+  arithmetic (no allocation), so the RSI thread can compute it every cycle.
+  \f[ R = \exp([\omega dt]_\times), \qquad t = \left(I + \frac{1-\cos\theta}{\theta^2}[\theta u]_\times
+      + \frac{\theta - \sin\theta}{\theta^3}[\theta u]_\times^2\right) v\, dt, \quad \theta u = \omega dt \f]
+*/
+RigidTransform exponentialMap(const double twist[6], double dt);
+
 } // namespace p2pvs::rsi

@@ -73,6 +73,7 @@ struct LinkStatistics {
 //! What one call of serveOnce() did.
 enum class CycleStatus {
   Replied,  //!< a telegram was answered
+  Received, //!< receive() only: a telegram is pending, to be answered with replyPending()
   Rejected, //!< datagrams came, none was a telegram to answer
   Idle,     //!< nothing came within the wait
   LinkLost, //!< nothing came for linkLostAfter: the link just went from Up to Lost
@@ -120,6 +121,21 @@ public:
   CycleStatus serveOnce(const CorrectionHandler &handler, double maxWait);
 
   /*!
+    serveOnce() in two halves, for a caller that computes the correction on its own thread between them (a control
+    loop run on the controller's clock): waits like serveOnce() and, on CycleStatus::Received, holds the newest
+    valid telegram as pending() without answering it. A telegram still pending is dropped unanswered (counted as
+    superseded): the controller has moved on.
+  */
+  CycleStatus receive(double maxWait);
+  //! The telegram receive() holds, not yet answered; nullptr when none.
+  const RobotTelegram *pending() const { return m_hasPending ? &m_pending : nullptr; }
+  /*!
+    Answers the pending telegram with `correction` (mm, degrees), or zero, counted as refused, when it cannot be
+    written (NaN, out of range). False when nothing is pending.
+  */
+  bool replyPending(const XyzAbc &correction);
+
+  /*!
     Applies the real-time options to the calling thread, then serves until `stop` is set, the link is lost, no
     controller came within firstTelegramTimeout, or the socket fails.
   */
@@ -135,7 +151,7 @@ private:
   RsiEndpoint(const EndpointOptions &options, UdpSocket socket, const sockaddr_in &controller,
               const TelegramType &type);
   bool fromController(const sockaddr_in &from) const;
-  void reply(const CorrectionHandler &handler, const RobotTelegram &telegram, const sockaddr_in &to,
+  void reply(XyzAbc correction, bool refused, const RobotTelegram &telegram, const sockaddr_in &to,
              Clock::time_point received);
 
   EndpointOptions m_options;
@@ -150,6 +166,10 @@ private:
   int m_staleRun = 0; //!< telegrams older than the last answered, in a row
   TelegramBuffer m_in{};
   TelegramBuffer m_out{};
+  bool m_hasPending = false;
+  RobotTelegram m_pending;
+  sockaddr_in m_pendingFrom{};
+  Clock::time_point m_pendingAt{};
 
   mutable std::mutex m_mutex; // guards what statistics() reads
   LinkStatistics m_stats;

@@ -13,6 +13,7 @@
 #include <visp3/core/vpMatrix.h>
 #include <visp3/robot/vpRobot.h>
 
+#include <p2pvs/rsi/CorrectionLimiter.h>
 #include <p2pvs/rsi/RigidTransform.h>
 #include <p2pvs/rsi/RsiEndpoint.h>
 
@@ -123,7 +124,7 @@ private:
   bool m_velocityControl = false; // the state as the RSI thread reads it
   bool m_hasPose = false;
   p2pvs::rsi::RobotTelegram m_last;
-  p2pvs::rsi::RigidTransform m_cumulative; // mm
+  p2pvs::rsi::CorrectionLimiter m_limiter;
   p2pvs::rsi::XyzAbc m_lastCorrection;
   bool m_capReached = false;
   std::uint64_t m_rejectedTwists = 0;
@@ -131,14 +132,3 @@ private:
   bool m_finished = false;
   p2pvs::rsi::EndpointRunResult m_runResult;
 };
-
-namespace p2pvs::rsi
-{
-/*!
-  The displacement of a constant twist (m/s, rad/s) over `dt` s, in mm: ViSP's vpExponentialMap::direct in plain
-  arithmetic (no allocation), so the RSI thread can compute it every cycle.
-  \f[ R = \exp([\omega dt]_\times), \qquad t = \left(I + \frac{1-\cos\theta}{\theta^2}[\theta u]_\times
-      + \frac{\theta - \sin\theta}{\theta^3}[\theta u]_\times^2\right) v\, dt, \quad \theta u = \omega dt \f]
-*/
-RigidTransform exponentialMap(const double twist[6], double dt);
-} // namespace p2pvs::rsi

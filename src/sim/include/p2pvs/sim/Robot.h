@@ -37,6 +37,9 @@ public:
 
   //! Short name for logs ("kinematic", "kr120").
   virtual std::string name() const = 0;
+
+  //! Non-empty once the robot can take no more cycles (a lost link, a safety cap): the run ends with this status.
+  virtual std::string endRun() const { return {}; }
 };
 
 } // namespace p2pvs

@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Receive-to-reply latency of `p2pvs servo`'s loop on a KUKA's clock (robot kuka_rsi), against the simulated
+// controller over loopback in real time (4 ms), with the ideal camera and with the D435 (render and detection on the
+// vision thread). Baseline in the same run, back to back: the bare endpoint answering a zero correction.
+//
+//   bench_rsi_servo [--cycles N] [--config config/rsi/servo_rsi.yaml] [--skip-d435]
+//
+// The receive-to-reply latency is the endpoint's: telegram read to reply sent, the whole servo cycle in between.
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <thread>
+
+#include <p2pvs/config/ServoConfig.h>
+#include <p2pvs/loop/Rig.h>
+#include <p2pvs/loop/RsiPose.h>
+#include <p2pvs/loop/ServoLoop.h>
+#include <p2pvs/rsi/SimulatedController.h>
+
+using namespace p2pvs;
+
+namespace
+{
+
+std::string loadAverage()
+{
+  std::ifstream in("/proc/loadavg");
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+void printSummary(const char *what, const rsi::DurationSummary &d)
+{
+  std::printf("  %-40s p50 %8.1f us   p99 %8.1f us   max %9.1f us   (n=%llu)\n", what, d.p50 * 1e6, d.p99 * 1e6,
+              d.max * 1e6, static_cast<unsigned long long>(d.count));
+}
+
+std::unique_ptr<rsi::SimulatedController> openController(const RunSpec &spec, std::uint64_t cycles)
+{
+  rsi::ControllerOptions c;
+  c.maxCycles = cycles;
+  c.timeout = 1000000; // measure, never stop
+  c.sensor = {"127.0.0.1", 9};
+  auto o = rsi::SimulatedController::open(c, std::make_shared<rsi::KinematicPlant>(toRsi(initialWMt(spec))));
+  if (!o.controller) {
+    std::cerr << o.error << std::endl;
+    std::exit(2);
+  }
+  return std::move(o.controller);
+}
+
+//! The servo over RSI for `cycles` cycles; returns its link statistics.
+rsi::LinkStatistics runServo(RunSpec spec, std::uint64_t cycles)
+{
+  KukaRsiSpec &k = std::get<KukaRsiSpec>(spec.robot);
+  k.endpoint.listen = {"127.0.0.1", 0};
+  k.endpoint.controller = {"127.0.0.1", 0};
+  k.endpoint.firstTelegramTimeout = 10;
+  spec.duration = static_cast<double>(cycles) * spec.tau;
+  spec.startDelay = std::min(spec.startDelay, 0.5);
+  Rig rig = makeRig(spec);
+  auto controller = openController(spec, cycles + 200);
+  controller->setSensor({"127.0.0.1", static_cast<KukaRsiRobot &>(*rig.robot).localPort()});
+  std::atomic<bool> stop{false};
+  std::thread clock([&]() { controller->run(stop); });
+  const std::string why = rig.connect();
+  if (!why.empty()) {
+    std::cerr << why << std::endl;
+    std::exit(2);
+  }
+  const ServoSummary s = ServoLoop(spec, *rig.robot, *rig.sensor).run();
+  const KukaRsiReport r = rig.rsiReport();
+  rig.robot.reset();
+  stop = true;
+  clock.join();
+  std::printf("  (status %s, %s, %u cycles, %u without a measurement)\n", s.status.c_str(),
+              s.converged ? "converged" : "not converged", s.cycles, s.cyclesWithoutMeasurement);
+  return r.link;
+}
+
+//! The endpoint alone with a zero correction, against the same controller: the kernel's and the loopback's share.
+rsi::LinkStatistics runBareEndpoint(const RunSpec &spec, std::uint64_t cycles)
+{
+  rsi::EndpointOptions e;
+  e.listen = {"127.0.0.1", 0};
+  e.controller = {"127.0.0.1", 0};
+  auto opened = rsi::RsiEndpoint::open(e);
+  auto controller = openController(spec, cycles);
+  controller->setSensor({"127.0.0.1", opened.endpoint->localPort()});
+  std::atomic<bool> stop{false};
+  std::thread clock([&]() {
+    controller->run(stop);
+    stop = true;
+  });
+  std::atomic<bool> never{false};
+  while (!stop.load())
+    opened.endpoint->serveOnce([](const rsi::RobotTelegram &) { return rsi::XyzAbc{}; }, 0.02);
+  clock.join();
+  (void)never;
+  return opened.endpoint->statistics();
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+  std::uint64_t cycles = 10000;
+  std::string config = "config/rsi/servo_rsi.yaml";
+  bool d435 = true;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--cycles") && i + 1 < argc)
+      cycles = std::strtoull(argv[++i], nullptr, 10);
+    else if (!std::strcmp(argv[i], "--config") && i + 1 < argc)
+      config = argv[++i];
+    else if (!std::strcmp(argv[i], "--skip-d435"))
+      d435 = false;
+    else {
+      std::cerr << "usage: bench_rsi_servo [--cycles N] [--config FILE] [--skip-d435]\n";
+      return 2;
+    }
+  }
+  RunSpec spec = loadRunSpecFile(config);
+  if (!kukaRsiOf(spec)) {
+    std::cerr << config << ": robot kuka_rsi expected\n";
+    return 2;
+  }
+  std::printf("bench_rsi_servo: %llu cycles of %.1f ms per case, real time; load average before: %s\n",
+              static_cast<unsigned long long>(cycles), 1000 * spec.tau, loadAverage().c_str());
+
+  const rsi::LinkStatistics bare = runBareEndpoint(spec, cycles);
+  std::printf("baseline, the endpoint alone (zero correction); load %s\n", loadAverage().c_str());
+  printSummary("receive -> reply sent", bare.latency);
+
+  spec.camera = IdealCameraSpec{};
+  const rsi::LinkStatistics ideal = runServo(spec, cycles);
+  std::printf("servo loop, ideal camera; load %s\n", loadAverage().c_str());
+  printSummary("receive -> reply sent", ideal.latency);
+  printSummary("telegram period", ideal.period);
+  std::printf("  late replies %llu, controller's Delay +%llu, p99 ratio to the baseline %.2f\n",
+              static_cast<unsigned long long>(ideal.lateReplies),
+              static_cast<unsigned long long>(ideal.controllerDelayIncrease()), ideal.latency.p99 / bare.latency.p99);
+
+  if (d435) {
+    spec.camera = D435CameraSpec{};
+    const rsi::LinkStatistics d = runServo(spec, cycles);
+    std::printf("servo loop, D435 camera (render + detection on the vision thread); load %s\n", loadAverage().c_str());
+    printSummary("receive -> reply sent", d.latency);
+    printSummary("telegram period", d.period);
+    std::printf("  late replies %llu, controller's Delay +%llu, p99 ratio to the baseline %.2f\n",
+                static_cast<unsigned long long>(d.lateReplies),
+                static_cast<unsigned long long>(d.controllerDelayIncrease()), d.latency.p99 / bare.latency.p99);
+  }
+  return 0;
+}

@@ -1,0 +1,302 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// `p2pvs servo` with robot kuka_rsi against `p2pvs rsi-controller`, two processes on loopback: the paper's experiment
+// over RSI, then the link's faults. The truth is the controller's: its final TCP against the hole, its check of
+// every reply's IPOC, the largest RKorr it applied. Late replies depend on the machine's load: printed, not asserted.
+#include <arpa/inet.h>
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+
+#include "TwoProcess.h"
+
+namespace p2pvs::test
+{
+namespace
+{
+
+struct TwoProcessSetup {
+  std::string name;
+  std::string servoConfig = "config/rsi/servo_rsi.yaml";
+  std::string controllerConfig = "config/rsi/controller.yaml";
+  double duration = 15;    //!< s of the servo's run
+  double startDelay = 0.5; //!< s
+  std::function<void(YAML::Node &)> editServo;
+  std::function<void(YAML::Node &)> editController;
+  //! Runs while both processes do, with the servo's port and the controller's.
+  std::function<void(std::uint16_t, std::uint16_t)> during;
+};
+
+struct Outcome {
+  int servoCode = -1, controllerCode = -1;
+  nlohmann::json summary, controller;
+  fs::path dir;
+  double vStepMm = 0, wStepDeg = 0; //!< v_max tau and w_max tau of the servo config
+};
+
+TwoProcessSetup named(const std::string &name)
+{
+  TwoProcessSetup s;
+  s.name = name;
+  return s;
+}
+
+//! The paper's poses with the acceleration policy (config/acceleration_policy.yaml): converged in about 8.4 s.
+void accelerationPolicy(YAML::Node &servo)
+{
+  YAML::Node saturation;
+  saturation["type"] = "acceleration";
+  servo["servo"]["saturation"] = saturation;
+}
+
+Outcome runBoth(const TwoProcessSetup &s)
+{
+  Outcome o;
+  o.dir = fs::temp_directory_path() / ("p2pvs_rsi2p_" + s.name + "_" + std::to_string(getpid()));
+  fs::remove_all(o.dir);
+  fs::create_directories(o.dir);
+  const std::uint16_t servoPort = freeUdpPort();
+  std::uint16_t controllerPort = freeUdpPort();
+  while (controllerPort == servoPort)
+    controllerPort = freeUdpPort();
+
+  YAML::Node servo = YAML::LoadFile(s.servoConfig);
+  servo["duration"] = s.duration;
+  servo["start_delay"] = s.startDelay;
+  servo["robot"]["listen"]["host"] = "127.0.0.1";
+  servo["robot"]["listen"]["port"] = static_cast<int>(servoPort);
+  servo["robot"]["controller"]["port"] = static_cast<int>(controllerPort);
+  servo["robot"]["first_telegram_timeout"] = 30.0;
+  // The test machine is shared with compilers: SCHED_FIFO where permitted keeps both clocks near 4 ms (where it is
+  // not, both say so and run on the normal scheduler); the period check is widened for that case.
+  servo["robot"]["fifo_priority"] = 20;
+  servo["robot"]["period_tolerance"] = 2.0;
+  // This machine stalls a process for 0.1 s now and then (seen in the link statistics: runs of late cycles, the
+  // period's max): where a stall is not the fault under test, the link is given a second and RSI's Timeout 4 s.
+  servo["robot"]["link_lost_after"] = 1.0;
+  if (s.editServo)
+    s.editServo(servo);
+  const double tau = servo["servo"]["tau"].as<double>();
+  o.vStepMm = servo["servo"]["v_max"].as<double>() * tau * 1000;
+  o.wStepDeg = servo["servo"]["w_max"].as<double>() * tau;
+  writeYaml(servo, o.dir / "servo.yaml");
+
+  YAML::Node controller = YAML::LoadFile(s.controllerConfig);
+  const fs::path scenario =
+      fs::absolute(fs::path(s.controllerConfig).parent_path() / controller["scenario"].as<std::string>());
+  controller["scenario"] = scenario.lexically_normal().string();
+  controller["duration"] = s.duration + 10;
+  controller["sensor"]["port"] = static_cast<int>(servoPort);
+  controller["listen"]["port"] = static_cast<int>(controllerPort);
+  controller["fifo_priority"] = 20;
+  controller["timeout"] = 1000;
+  if (s.editController)
+    s.editController(controller);
+  writeYaml(controller, o.dir / "controller.yaml");
+
+  ChildProcess servoProcess(
+      {P2PVS_EXE, "servo", (o.dir / "servo.yaml").string(), "--out", (o.dir / "servo").string(), "--no-plots"},
+      o.dir / "servo.log");
+  EXPECT_TRUE(servoProcess.started());
+  // RSI_ON needs the sensor listening: the controller starts once the servo holds its port.
+  if (!waitUntilBound(servoPort, 60, servoProcess)) {
+    ADD_FAILURE() << "the servo never listened:\n" << readText(o.dir / "servo.log");
+    return o;
+  }
+  ChildProcess controllerProcess(
+      {P2PVS_EXE, "rsi-controller", (o.dir / "controller.yaml").string(), "--out", (o.dir / "controller").string()},
+      o.dir / "controller.log");
+  if (s.during)
+    s.during(servoPort, controllerPort);
+  o.servoCode = servoProcess.wait(s.duration + 60);
+  o.controllerCode = controllerProcess.wait(s.duration + 30);
+  o.summary = readJson(o.dir / "servo" / "summary.json");
+  o.controller = readJson(o.dir / "controller" / "controller.json");
+  std::cout << "servo (exit " << o.servoCode << "):\n"
+            << readText(o.dir / "servo.log") << "controller (exit " << o.controllerCode << "):\n"
+            << readText(o.dir / "controller.log");
+  if (o.controller.is_object())
+    std::cout << "controller: " << o.controller["late_cycles"] << " late cycles (its Delay), "
+              << o.controller["stale_replies"] << " stale replies, round trip " << o.controller["round_trip"].dump()
+              << "\n";
+  return o;
+}
+
+//! What every run must show: the controller's check of each reply and of the correction's size.
+void expectRepliesRight(const Outcome &o)
+{
+  ASSERT_TRUE(o.controller.is_object()) << "no controller.json in " << o.dir;
+  EXPECT_EQ(o.controllerCode, 0);
+  EXPECT_TRUE(o.controller["ipoc_all_right"].get<bool>()) << o.controller.dump(2);
+  EXPECT_EQ(o.controller["wrong_ipoc"].get<int>(), 0);
+  EXPECT_EQ(o.controller["malformed_replies"].get<int>(), 0);
+  EXPECT_EQ(o.controller["wrong_type"].get<int>(), 0);
+  EXPECT_GT(o.controller["valid_replies"].get<int>(), 0);
+  EXPECT_LE(o.controller["max_step_translation_mm"].get<double>(), o.vStepMm);
+  EXPECT_LE(o.controller["max_step_rotation_deg"].get<double>(), o.wStepDeg);
+}
+
+void expectAligned(const Outcome &o)
+{
+  ASSERT_TRUE(o.controller.is_object());
+  const nlohmann::json &a = o.controller["alignment"];
+  EXPECT_LE(a["lateral_mm"].get<double>(), 1.0) << a.dump();
+  EXPECT_LE(a["depth_mm"].get<double>(), 1.0) << a.dump();
+  EXPECT_LE(a["axis_deg"].get<double>(), 0.3) << a.dump();
+}
+
+TEST(RsiTwoProcess, PaperExperimentConvergesOverRsi)
+{
+  // The paper's own policy (beta) reaches 0.1 mm 33.7 s after the servo starts (README's results).
+  TwoProcessSetup s = named("paper");
+  s.duration = 36;
+  const Outcome o = runBoth(s);
+  expectRepliesRight(o);
+  expectAligned(o);
+  EXPECT_EQ(o.servoCode, 0);
+  ASSERT_TRUE(o.summary.is_object());
+  EXPECT_EQ(o.summary["status"], "ok");
+  EXPECT_TRUE(o.summary["converged"].get<bool>()) << o.summary.dump(2);
+  const nlohmann::json &link = o.summary["rsi"]["link"];
+  EXPECT_GT(link["telegrams"].get<int>(), 0);
+  EXPECT_EQ(link["replies"], link["telegrams"]);
+  EXPECT_EQ(link["refused_corrections"].get<int>(), 0);
+  std::cout << "servo side: " << link["late_replies"] << " late replies, latency " << link["latency"].dump() << "\n";
+}
+
+TEST(RsiTwoProcess, OneReplyInTenDroppedStillConverges)
+{
+  TwoProcessSetup s = named("drop");
+  s.editServo = accelerationPolicy;
+  s.editController = [](YAML::Node &c) { c["faults"]["drop_reply_every"] = 10; };
+  const Outcome o = runBoth(s);
+  expectRepliesRight(o);
+  expectAligned(o);
+  EXPECT_EQ(o.servoCode, 0);
+  EXPECT_GT(o.controller["dropped_replies"].get<int>(), 0);
+  // The controller counted the dropped replies late, and told the servo so through Delay.
+  EXPECT_GT(o.summary["rsi"]["link"]["controller_delay"].get<int>(), 0);
+}
+
+TEST(RsiTwoProcess, SilentControllerEndsTheRunWithLinkLost)
+{
+  TwoProcessSetup s = named("silent");
+  s.duration = 12;
+  s.editServo = [](YAML::Node &c) { c["robot"]["link_lost_after"] = 0.2; };
+  s.editController = [](YAML::Node &c) {
+    c["faults"]["silent_from"] = 4.0;
+    c["faults"]["silent_for"] = 0.5;
+  };
+  const Outcome o = runBoth(s);
+  expectRepliesRight(o);
+  EXPECT_NE(o.servoCode, 0);
+  ASSERT_TRUE(o.summary.is_object());
+  EXPECT_EQ(o.summary["status"], "link_lost");
+  EXPECT_EQ(o.summary["rsi"]["end_status"], "link_lost");
+  EXPECT_EQ(o.summary["rsi"]["link"]["link_lost"].get<int>(), 1);
+  // The last correction sent, as the controller applied it, within the per-cycle limits (in the servo's log too).
+  const std::string csv = readText(o.dir / "controller" / "controller.csv");
+  std::istringstream lines(csv);
+  std::string line, lastReplied;
+  while (std::getline(lines, line))
+    if (line.find(",1,") != std::string::npos)
+      lastReplied = line;
+  ASSERT_FALSE(lastReplied.empty());
+  std::vector<double> v;
+  std::istringstream fields(lastReplied);
+  for (std::string f; std::getline(fields, f, ',');)
+    v.push_back(std::stod(f));
+  ASSERT_GE(v.size(), 9u);
+  EXPECT_LE(std::hypot(v[3], v[4], v[5]), o.vStepMm);
+  EXPECT_LE(std::max({std::fabs(v[6]), std::fabs(v[7]), std::fabs(v[8])}), o.wStepDeg);
+}
+
+TEST(RsiTwoProcess, GarbageOversizedAndWrongSenderAreIgnoredAndCounted)
+{
+  TwoProcessSetup s = named("garbage");
+  s.duration = 8;
+  s.editController = [](YAML::Node &c) {
+    c["faults"]["garbage_every"] = 7;
+    c["faults"]["oversized_every"] = 11;
+  };
+  int strangers = 0;
+  s.during = [&](std::uint16_t servoPort, std::uint16_t) {
+    // A valid-looking telegram from another port of the controller's host: not the controller.
+    const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in to{};
+    to.sin_family = AF_INET;
+    to.sin_port = htons(servoPort);
+    to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    const std::string t = "<Rob Type=\"KUKA\"><RIst X=\"0\" Y=\"0\" Z=\"0\" A=\"0\" B=\"0\" C=\"0\"/>"
+                          "<IPOC>99999999</IPOC></Rob>";
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    for (int i = 0; i < 50; ++i) {
+      if (sendto(fd, t.data(), t.size(), 0, reinterpret_cast<sockaddr *>(&to), sizeof to) ==
+          static_cast<ssize_t>(t.size()))
+        ++strangers;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    close(fd);
+  };
+  const Outcome o = runBoth(s);
+  expectRepliesRight(o);
+  EXPECT_EQ(o.servoCode, 0);
+  ASSERT_TRUE(o.summary.is_object());
+  EXPECT_EQ(o.summary["status"], "ok");
+  const nlohmann::json &link = o.summary["rsi"]["link"];
+  EXPECT_EQ(link["wrong_sender"].get<int>(), strangers);
+  EXPECT_GT(strangers, 0);
+  // Every cycle's telegram was answered though garbage came before some of them.
+  EXPECT_GT(link["rejected"].get<int>(), 0);
+  EXPECT_GT(link["rejected_by"]["oversized"].get<int>(), 0);
+  EXPECT_EQ(link["replies"], link["telegrams"]);
+  std::cout << "rejected by reason: " << link["rejected_by"].dump() << "\n";
+}
+
+} // namespace
+} // namespace p2pvs::test
+
+namespace p2pvs::test
+{
+namespace
+{
+
+TEST(RsiTwoProcess, D435OnTheVisionThreadConvergesOverRsi)
+{
+  TwoProcessSetup s = named("d435");
+  s.duration = 20;
+  s.editServo = [](YAML::Node &c) {
+    accelerationPolicy(c);
+    c["tolerance"] = 1e-3; // the detector's noise is 0.1 to 0.2 mm: "converged" to 1 mm
+    YAML::Node camera;
+    camera["type"] = "d435";
+    c["camera"] = camera;
+  };
+  const Outcome o = runBoth(s);
+  expectRepliesRight(o);
+  expectAligned(o);
+  EXPECT_EQ(o.servoCode, 0);
+  ASSERT_TRUE(o.summary.is_object());
+  EXPECT_EQ(o.summary["status"], "ok");
+  std::cout << "servo side with the D435: " << o.summary["rsi"]["link"]["late_replies"] << " late replies, latency "
+            << o.summary["rsi"]["link"]["latency"].dump() << ", " << o.summary["cycles_without_measurement"]
+            << " cycles without a measurement\n";
+}
+
+TEST(RsiTwoProcess, Kr120BehindTheControllerConvergesOverRsi)
+{
+  TwoProcessSetup s = named("kr120");
+  s.servoConfig = "config/rsi/servo_rsi_kr120.yaml";
+  s.controllerConfig = "config/rsi/controller_kr120.yaml";
+  s.editServo = accelerationPolicy;
+  const Outcome o = runBoth(s);
+  expectRepliesRight(o);
+  expectAligned(o);
+  EXPECT_EQ(o.servoCode, 0);
+  ASSERT_TRUE(o.summary.is_object());
+  EXPECT_EQ(o.summary["status"], "ok");
+  EXPECT_EQ(o.controller["plant"], "kr120");
+}
+
+} // namespace
+} // namespace p2pvs::test
