@@ -3,9 +3,11 @@
 // controller over loopback in real time (4 ms), with the ideal camera and with the D435 (render and detection on the
 // vision thread). Baseline in the same run, back to back: the bare endpoint answering a zero correction.
 //
-//   bench_rsi_servo [--cycles N] [--config config/rsi/servo_rsi.yaml] [--skip-d435]
+//   bench_rsi_servo [--cycles N] [--config config/rsi/servo_rsi.yaml] [--skip-d435] [--fifo PRIORITY]
 //
 // The receive-to-reply latency is the endpoint's: telegram read to reply sent, the whole servo cycle in between.
+// --fifo gives the controller's clock thread and the servo's loop thread SCHED_FIFO (the vision thread keeps the
+// normal scheduler), where permitted. The period check is off: the bench reports the period instead.
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -40,6 +42,8 @@ void printSummary(const char *what, const rsi::DurationSummary &d)
               d.max * 1e6, static_cast<unsigned long long>(d.count));
 }
 
+int g_fifo = 0;
+
 std::unique_ptr<rsi::SimulatedController> openController(const RunSpec &spec, std::uint64_t cycles)
 {
   rsi::ControllerOptions c;
@@ -54,6 +58,11 @@ std::unique_ptr<rsi::SimulatedController> openController(const RunSpec &spec, st
   return std::move(o.controller);
 }
 
+KukaRsiReport r0(Rig &rig)
+{
+  return rig.rsiReport();
+}
+
 //! The servo over RSI for `cycles` cycles; returns its link statistics.
 rsi::LinkStatistics runServo(RunSpec spec, std::uint64_t cycles)
 {
@@ -61,14 +70,22 @@ rsi::LinkStatistics runServo(RunSpec spec, std::uint64_t cycles)
   k.endpoint.listen = {"127.0.0.1", 0};
   k.endpoint.controller = {"127.0.0.1", 0};
   k.endpoint.firstTelegramTimeout = 10;
+  k.endpoint.realtime.fifoPriority = g_fifo;
+  k.endpoint.linkLostAfter = 2.0;
+  k.periodTolerance = 10;
   spec.duration = static_cast<double>(cycles) * spec.tau;
   spec.startDelay = std::min(spec.startDelay, 0.5);
   Rig rig = makeRig(spec);
   auto controller = openController(spec, cycles + 200);
   controller->setSensor({"127.0.0.1", static_cast<KukaRsiRobot &>(*rig.robot).localPort()});
   std::atomic<bool> stop{false};
-  std::thread clock([&]() { controller->run(stop); });
+  std::thread clock([&]() {
+    rsi::applyRealtime({g_fifo, -1});
+    controller->run(stop);
+  });
   const std::string why = rig.connect();
+  if (!r0(rig).realtime.ok)
+    std::printf("  %s\n", r0(rig).realtime.message.c_str());
   if (!why.empty()) {
     std::cerr << why << std::endl;
     std::exit(2);
@@ -94,9 +111,11 @@ rsi::LinkStatistics runBareEndpoint(const RunSpec &spec, std::uint64_t cycles)
   controller->setSensor({"127.0.0.1", opened.endpoint->localPort()});
   std::atomic<bool> stop{false};
   std::thread clock([&]() {
+    rsi::applyRealtime({g_fifo, -1});
     controller->run(stop);
     stop = true;
   });
+  rsi::applyRealtime({g_fifo, -1});
   std::atomic<bool> never{false};
   while (!stop.load())
     opened.endpoint->serveOnce([](const rsi::RobotTelegram &) { return rsi::XyzAbc{}; }, 0.02);
@@ -119,8 +138,10 @@ int main(int argc, char **argv)
       config = argv[++i];
     else if (!std::strcmp(argv[i], "--skip-d435"))
       d435 = false;
+    else if (!std::strcmp(argv[i], "--fifo") && i + 1 < argc)
+      g_fifo = std::atoi(argv[++i]);
     else {
-      std::cerr << "usage: bench_rsi_servo [--cycles N] [--config FILE] [--skip-d435]\n";
+      std::cerr << "usage: bench_rsi_servo [--cycles N] [--config FILE] [--skip-d435] [--fifo PRIORITY]\n";
       return 2;
     }
   }
@@ -129,8 +150,8 @@ int main(int argc, char **argv)
     std::cerr << config << ": robot kuka_rsi expected\n";
     return 2;
   }
-  std::printf("bench_rsi_servo: %llu cycles of %.1f ms per case, real time; load average before: %s\n",
-              static_cast<unsigned long long>(cycles), 1000 * spec.tau, loadAverage().c_str());
+  std::printf("bench_rsi_servo: %llu cycles of %.1f ms per case, real time, SCHED_FIFO %d; load average before: %s\n",
+              static_cast<unsigned long long>(cycles), 1000 * spec.tau, g_fifo, loadAverage().c_str());
 
   const rsi::LinkStatistics bare = runBareEndpoint(spec, cycles);
   std::printf("baseline, the endpoint alone (zero correction); load %s\n", loadAverage().c_str());

@@ -4,9 +4,12 @@
 // every reply's IPOC, the largest RKorr it applied. Late replies depend on the machine's load: printed, not asserted.
 #include <arpa/inet.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <sstream>
 
 #include "TwoProcess.h"
 
@@ -25,6 +28,7 @@ struct TwoProcessSetup {
   std::function<void(YAML::Node &)> editController;
   //! Runs while both processes do, with the servo's port and the controller's.
   std::function<void(std::uint16_t, std::uint16_t)> during;
+  std::size_t interruptAfterRows = 0; //!< SIGINT to the servo once its log.csv has this many rows (0: none)
 };
 
 struct Outcome {
@@ -108,6 +112,17 @@ Outcome runBoth(const TwoProcessSetup &s)
       o.dir / "controller.log");
   if (s.during)
     s.during(servoPort, controllerPort);
+  if (s.interruptAfterRows > 0) {
+    // Once the loop runs: a Ctrl-C before the first telegram only ends the wait for the controller.
+    const auto rows = [&]() {
+      const std::string text = readText(o.dir / "servo" / "log.csv");
+      return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+    };
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (rows() < s.interruptAfterRows && servoProcess.running() && std::chrono::steady_clock::now() < end)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    servoProcess.signal(SIGINT);
+  }
   o.servoCode = servoProcess.wait(s.duration + 60);
   o.controllerCode = controllerProcess.wait(s.duration + 30);
   o.summary = readJson(o.dir / "servo" / "summary.json");
@@ -296,6 +311,72 @@ TEST(RsiTwoProcess, Kr120BehindTheControllerConvergesOverRsi)
   ASSERT_TRUE(o.summary.is_object());
   EXPECT_EQ(o.summary["status"], "ok");
   EXPECT_EQ(o.controller["plant"], "kr120");
+}
+
+//! The RKorr columns (rk_x .. rk_c) of the rows of controller.csv whose reply was applied.
+std::vector<std::array<double, 6>> appliedCorrections(const fs::path &csv)
+{
+  std::vector<std::array<double, 6>> out;
+  std::istringstream lines(readText(csv));
+  std::string line;
+  std::getline(lines, line); // header
+  while (std::getline(lines, line)) {
+    std::vector<double> v;
+    std::istringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');)
+      v.push_back(std::stod(f));
+    if (v.size() >= 9 && v[2] == 1)
+      out.push_back({v[3], v[4], v[5], v[6], v[7], v[8]});
+  }
+  return out;
+}
+
+TEST(RsiTwoProcess, CtrlCSendsZeroCorrectionsUntilTheControllerStops)
+{
+  TwoProcessSetup s = named("sigint");
+  s.duration = 30;
+  s.startDelay = 0.2;
+  s.interruptAfterRows = 500; // 2 s into the run: mid-approach, at v_max
+  s.editController = [](YAML::Node &c) { c["duration"] = 6.0; };
+  const Outcome o = runBoth(s);
+  expectRepliesRight(o);
+  EXPECT_EQ(o.servoCode, 4);
+  ASSERT_TRUE(o.summary.is_object());
+  EXPECT_EQ(o.summary["status"], "interrupted");
+  EXPECT_GT(o.summary["rsi"]["zeroed"].get<int>(), 0);
+  // The controller applied moving corrections, then, from the signal until it stopped, zeros only.
+  const std::vector<std::array<double, 6>> applied = appliedCorrections(o.dir / "controller" / "controller.csv");
+  ASSERT_GT(applied.size(), 100u);
+  std::size_t lastMoving = 0;
+  for (std::size_t i = 0; i < applied.size(); ++i)
+    for (double x : applied[i])
+      if (x != 0)
+        lastMoving = i;
+  EXPECT_GT(lastMoving, 0u);
+  const int zeroed = o.summary["rsi"]["zeroed"].get<int>();
+  EXPECT_GE(static_cast<int>(applied.size() - 1 - lastMoving), zeroed - 5) << "zeros sent " << zeroed;
+  EXPECT_LT(lastMoving, applied.size() - 100);
+}
+
+TEST(RsiTwoProcess, TheCumulativeCapEndsTheRunWithItsStatus)
+{
+  TwoProcessSetup s = named("cap");
+  s.duration = 10;
+  s.startDelay = 0.2;
+  s.editServo = [](YAML::Node &c) { c["robot"]["max_cumulative_translation"] = 0.02; }; // 20 mm of a 0.35 m approach
+  const Outcome o = runBoth(s);
+  expectRepliesRight(o);
+  EXPECT_EQ(o.servoCode, 4);
+  ASSERT_TRUE(o.summary.is_object());
+  EXPECT_EQ(o.summary["status"], "correction_cap");
+  EXPECT_TRUE(o.summary["rsi"]["cap_reached"].get<bool>());
+  EXPECT_LE(o.summary["rsi"]["cumulative_translation_mm"].get<double>(), 20.0);
+  // The controller's truth: its TCP moved from the start by the cumulative correction, T = T0 C, so |t - t0| = |C.t|.
+  const nlohmann::json &t0 = o.controller["start_tcp"], &t1 = o.controller["final_tcp"];
+  const double moved = std::hypot(t1[0].get<double>() - t0[0].get<double>(), t1[1].get<double>() - t0[1].get<double>(),
+                                  t1[2].get<double>() - t0[2].get<double>());
+  EXPECT_LE(moved, 20.0);
+  EXPECT_GT(moved, 15.0); // it did move up to the cap
 }
 
 } // namespace
