@@ -44,6 +44,9 @@ endif()
 p2pvs_add_test(test_rsi_no_allocation SOURCES test_no_allocation.cpp LIBS p2pvs_rsi)
 
 # `p2pvs servo` (robot kuka_rsi) against `p2pvs rsi-controller`: two processes on loopback, in real time (4 ms).
+if(TARGET p2pvs_config)
+  p2pvs_add_test(test_rsi_config SOURCES test_rsi_config.cpp LIBS p2pvs_config LABELS fast)
+endif()
 if(TARGET p2pvs)
   p2pvs_add_test(test_rsi_two_process SOURCES test_rsi_two_process.cpp LIBS p2pvs_app
                  TIMEOUT 200)
