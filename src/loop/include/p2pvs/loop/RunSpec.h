@@ -41,9 +41,9 @@ struct Kr120Spec {
   frame. The endpoint's cyclePeriod is the servo's tau.
 */
 struct KukaRsiSpec {
-  rsi::EndpointOptions endpoint; //!< where to listen, the controller, SENTYPE, late-reply and link-lost times
-  double periodTolerance = 0.25; //!< the telegrams' median period may differ from tau by this fraction of tau
-  double maxCumulativeTranslation = 0.5;             //!< m, cap on the summed corrections' translation
+  rsi::EndpointOptions endpoint;         //!< where to listen, the controller, SENTYPE, late-reply and link-lost times
+  double periodTolerance = 0.25;         //!< the telegrams' median period may differ from tau by this fraction of tau
+  double maxCumulativeTranslation = 0.5; //!< m, cap on the summed corrections' translation
   double maxCumulativeRotation = 1.5707963267948966; //!< rad (90 deg), cap on their rotation angle
 };
 
