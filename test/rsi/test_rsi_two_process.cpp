@@ -379,5 +379,24 @@ TEST(RsiTwoProcess, TheCumulativeCapEndsTheRunWithItsStatus)
   EXPECT_GT(moved, 15.0); // it did move up to the cap
 }
 
+TEST(RsiTwoProcess, AControllerOnAnotherCycleIsRefusedWithPeriodMismatch)
+{
+  // #IPO (12 ms) on the controller against a servo tuned for #IPO_FAST (servo.tau = 4 ms).
+  TwoProcessSetup s = named("period");
+  s.duration = 10;
+  s.editServo = [](YAML::Node &c) { c["robot"]["period_tolerance"] = 0.25; };
+  s.editController = [](YAML::Node &c) {
+    c["cycle"] = 0.012;
+    c["ipoc_step"] = 12;
+    c["timeout"] = 100; // 1.2 s: the servo leaves after its check
+  };
+  const Outcome o = runBoth(s);
+  expectRepliesRight(o);
+  EXPECT_EQ(o.servoCode, 4);
+  ASSERT_TRUE(o.summary.is_object());
+  EXPECT_EQ(o.summary["status"], "period_mismatch");
+  EXPECT_GT(o.summary["rsi"]["link"]["period"]["p50_us"].get<double>(), 1.25 * 4000);
+}
+
 } // namespace
 } // namespace p2pvs::test
