@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 
+#include <p2pvs/config/ConfigNode.h>
 #include <p2pvs/config/ServoConfig.h>
 #include <p2pvs/loop/Campaign.h>
 
@@ -42,6 +43,10 @@ struct Loaded {
 Loaded load(const std::string &path)
 {
   ServoConfigFile f = loadServoConfigFile(path);
+  // A campaign runs many simulated runs side by side; a kuka_rsi robot is one real controller on one port.
+  if (kukaRsiOf(f.run))
+    throw ConfigError(path + ": key 'robot': expected a simulated robot (kinematic or kr120) for a campaign, got "
+                             "kuka_rsi (run it with p2pvs servo)");
   return {std::move(f.run), f.campaign};
 }
 

@@ -78,3 +78,15 @@ TEST(CliConfig, ServoAcceptsTheCampaignSectionThatCampaignReads)
   EXPECT_EQ(campaign.code, 0) << campaign.output;
   EXPECT_TRUE(fs::exists(d / "campaign" / "runs.csv"));
 }
+
+TEST(CliConfig, ACampaignRefusesTheKukaRsiRobotBeforeAnyRun)
+{
+  // One real controller answers on one port: side-by-side campaign runs cannot share it.
+  const fs::path d = p2pvs::test::tempDir("test_cli_config", "campaign_rsi");
+  const p2pvs::test::CliRun r = p2pvs::test::runP2pvs("campaign config/rsi/servo_rsi.yaml --runs 2 --out " +
+                                                      (d / "out").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("'robot'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("kuka_rsi"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "out" / "runs.csv")) << "a run started";
+}
