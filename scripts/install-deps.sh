@@ -25,6 +25,8 @@ PACKAGES=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   # plots and video
   python3 python3-matplotlib python3-numpy ffmpeg
+  # the video's encoder, through FFmpeg's libraries (libx264 comes with libavcodec)
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   # campaigns across machines: scripts/slurm, and test/slurm's one-node cluster
   slurm-wlm munge
   # the API reference (cmake --build build --target docs; ctest -L docs): Doxygen, MathJax for its formulas

@@ -18,16 +18,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 
-#include <p2pvs/loop/D435HoleSensor.h>
-#include <p2pvs/loop/Rig.h>
-#include <p2pvs/config/ServoConfig.h>
-#include <p2pvs/loop/ServoLoop.h>
 #include "video/ServoVideo.h"
 #include "video/VideoRecorder.h"
+#include <p2pvs/config/ServoConfig.h>
+#include <p2pvs/loop/D435HoleSensor.h>
+#include <p2pvs/loop/Rig.h>
+#include <p2pvs/loop/ServoLoop.h>
 
 namespace
 {
@@ -37,6 +38,13 @@ namespace
 double cpuNow()
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double processCpuSeconds()
+{
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 //! Times the robot's steps: the dynamics stage.
@@ -93,6 +101,7 @@ private:
 };
 
 struct Stages {
+  double cpu = 0; //!< CPU seconds of every thread of the process over the run: on a loaded core, the steadier figure
   double total = 0, render = 0, detect = 0, dynamics = 0, video = 0, simulated = 0;
   int frames = 0, windowed = 0, fallbacks = 0, boreFits = 0;
   p2pvs::VideoStats recorder; //!< the recorder's own split, with video
@@ -116,7 +125,7 @@ Stages runOnce(p2pvs::RunSpec c, bool withVideo)
   }
   p2pvs::ServoLoop loop(c, timedRobot, timedSensor);
   Stages s;
-  const double t0 = cpuNow();
+  const double t0 = cpuNow(), p0 = processCpuSeconds();
   loop.run([&](const p2pvs::CycleRecord &r) {
     if (video) {
       const double v0 = cpuNow();
@@ -131,6 +140,7 @@ Stages runOnce(p2pvs::RunSpec c, bool withVideo)
     std::filesystem::remove(videoPath);
   }
   s.total = cpuNow() - t0;
+  s.cpu = processCpuSeconds() - p0;
   s.render = timedSensor.renderSeconds;
   s.detect = timedSensor.detectSeconds;
   s.dynamics = timedRobot.seconds;
@@ -147,6 +157,8 @@ void print(const char *what, const Stages &s)
   const double control = s.total - s.render - s.detect - s.dynamics - s.video;
   std::cout << std::fixed << std::setprecision(3) << what << ": " << s.simulated << " s simulated in " << s.total
             << " s wall-clock = " << std::setprecision(2) << s.simulated / s.total << "x real time\n"
+            << std::setprecision(3) << "  CPU time of all threads " << s.cpu << " s = " << std::setprecision(2)
+            << s.simulated / s.cpu << "x real time per CPU second\n"
             << std::setprecision(3) << "  render " << s.render << " s (" << 100 * s.render / s.total << "%), detect "
             << s.detect << " s (" << 100 * s.detect / s.total << "%), dynamics " << s.dynamics << " s ("
             << 100 * s.dynamics / s.total << "%), control and loop " << control << " s (" << 100 * control / s.total
@@ -174,12 +186,15 @@ int main(int argc, char **argv)
 {
   const std::string config = argc > 1 ? argv[1] : "config/paper_experiment_full.yaml";
   const double seconds = argc > 2 ? std::atof(argv[2]) : 10.0;
-  const bool alsoVideo = argc > 3 && std::strcmp(argv[3], "--video") == 0;
+  // --video-only skips the run without video (for a profiler).
+  const bool videoOnly = argc > 3 && std::strcmp(argv[3], "--video-only") == 0;
+  const bool alsoVideo = videoOnly || (argc > 3 && std::strcmp(argv[3], "--video") == 0);
   p2pvs::RunSpec c = p2pvs::loadRunSpecFile(config);
   c.duration = seconds;
   if (c.startDelay >= c.duration)
     c.startDelay = 0.1 * c.duration;
-  print("without video", runOnce(c, false));
+  if (!videoOnly)
+    print("without video", runOnce(c, false));
   if (alsoVideo)
     print("with video (1280x720)", runOnce(c, true));
   return 0;

@@ -3,6 +3,9 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
+# The video's encoder: FFmpeg's own libraries, so that libx264's preset and rate factor are ours to set.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 
 add_library(p2pvs_app STATIC
   CameraPoseArgument.cpp
@@ -18,6 +21,7 @@ add_library(p2pvs_app STATIC
   ServoLog.cpp
   video/DepthPanel.cpp
   video/FrameComposer.cpp
+  video/LibavSink.cpp
   video/OutsideView.cpp
   video/RobotDrawing.cpp
   video/ServoVideo.cpp
@@ -28,7 +32,7 @@ add_library(p2pvs_app STATIC
 )
 target_include_directories(p2pvs_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(p2pvs_app PUBLIC p2pvs_config p2pvs_loop CLI11::CLI11
-                      nlohmann_json::nlohmann_json opencv_videoio)
+                      nlohmann_json::nlohmann_json opencv_videoio PRIVATE PkgConfig::LIBAV)
 # On Plots.cpp alone, which uses them: an absolute path in the flags of every file would keep ccache from sharing
 # their entries between clones in different folders.
 set_source_files_properties(Plots.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -10,6 +10,13 @@
 #include <stdexcept>
 #include <thread>
 
+#include <fstream>
+#include <iterator>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "video/LibavSink.h"
 #include "video/VideoEncoder.h"
 
 using namespace p2pvs;
@@ -186,4 +193,61 @@ TEST(VideoEncoder, TheMp4HoldsEveryFrame)
   }
   EXPECT_EQ(read, 45);
   std::filesystem::remove_all(p.parent_path());
+}
+
+TEST(VideoEncoder, TheH264KeepsThinLinesAndSmallTextAndUsesTheChosenPreset)
+{
+  // What the video is made of: one-pixel lines, small anti-aliased text, flat colours, moving a little each frame.
+  const std::filesystem::path p = std::filesystem::temp_directory_path() / "p2pvs_test_encoder" / "plots.mp4";
+  std::filesystem::remove_all(p.parent_path());
+  const cv::Size size(640, 360);
+  std::vector<cv::Mat> frames;
+  for (int i = 0; i < 20; ++i) {
+    cv::Mat f(size, CV_8UC3, cv::Scalar(255, 255, 255));
+    cv::rectangle(f, cv::Rect(0, 0, 320, 200), cv::Scalar(190, 165, 140), cv::FILLED);
+    for (int x = 0; x < 600; x += 3)
+      cv::line(f, {20 + x, 300 - (x * x / 3000 + i) % 80}, {23 + x, 300 - ((x + 3) * (x + 3) / 3000 + i) % 80},
+               cv::Scalar(200, 90, 30), 1, cv::LINE_AA);
+    cv::putText(f, "t = " + std::to_string(0.1 * i) + " s (simulated)", {340, 40}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                cv::Scalar(30, 30, 30), 1, cv::LINE_AA);
+    cv::circle(f, {100 + 4 * i, 100}, 30, cv::Scalar(0, 120, 255), cv::FILLED, cv::LINE_AA);
+    frames.push_back(f);
+  }
+  {
+    VideoEncoder enc(std::make_unique<LibavSink>(p.string(), size, 30.0), p.string(), size);
+    ASSERT_EQ(enc.codec(), "h264");
+    for (const cv::Mat &f : frames)
+      enc.write(f);
+    enc.close();
+  }
+  // x264 writes its settings into the stream: the preset's choices (no trellis, one reference) and our rate factor.
+  std::ifstream in(p, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(bytes.find("trellis=0"), std::string::npos);
+  EXPECT_NE(bytes.find("ref=1"), std::string::npos);
+  EXPECT_NE(bytes.find("crf=20.0"), std::string::npos);
+  // 35 dB of PSNR and more is where a coding error stops being visible; the 4:2:0 chroma of the colour lines costs
+  // the most.
+  cv::VideoCapture cap(p.string(), cv::CAP_FFMPEG);
+  ASSERT_TRUE(cap.isOpened());
+  cv::Mat got;
+  size_t n = 0;
+  while (cap.read(got)) {
+    ASSERT_LT(n, frames.size());
+    EXPECT_GT(cv::PSNR(got, frames[n]), 35.0) << "frame " << n;
+    ++n;
+  }
+  EXPECT_EQ(n, frames.size());
+  std::filesystem::remove_all(p.parent_path());
+}
+
+TEST(VideoEncoder, TheLibavSinkRefusesAnOddSizeOrABadRate)
+{
+  const std::string p = (std::filesystem::temp_directory_path() / "p2pvs_test_encoder_bad.mp4").string();
+  EXPECT_THROW(LibavSink(p, cv::Size(321, 180), 30.0), std::runtime_error);
+  EXPECT_THROW(LibavSink(p, cv::Size(320, 180), 0.0), std::runtime_error);
+  H264Settings wrong;
+  wrong.preset = "no-such-preset";
+  EXPECT_THROW(LibavSink(p, cv::Size(320, 180), 30.0, wrong), std::runtime_error);
+  std::filesystem::remove(p);
 }

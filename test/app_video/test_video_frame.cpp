@@ -248,3 +248,39 @@ TEST(VideoOutsideView, TheRobotLaidOverTheKeptSceneIsOneRenderOfBoth)
     EXPECT_GT(cv::countNonZero(diff), 300) << "the test needs the robot in the picture";
   }
 }
+
+TEST(VideoOutsideView, TheRobotsWindowHoldsEveryPixelItCovers)
+{
+  const RunSpec c = loadRunSpecFile("config/paper_experiment_full.yaml");
+  const Rig rig = makeRig(c);
+  const Scene scene = videoScene(c, rig);
+  const CameraModel cam = pinholeCamera(480, 300, kOutsideFov);
+  const vpHomogeneousMatrix wMv = videoViewpoint(c, rig, scene, cam);
+  OutsideView view(scene, cam, wMv);
+  const std::vector<Primitive> robot = robotPrimitives(rig, c.cMt);
+  const ImageWindow w = view.window(robot);
+  ASSERT_FALSE(w.empty());
+  EXPECT_FALSE(w == ImageWindow::all(cam.width, cam.height)) << "the fitted view shows the arm inside the picture";
+  // Ground truth: the robot rendered alone over the whole picture; every pixel it covers is inside the window.
+  Scene only;
+  only.wall.wMs = wMv * vpHomogeneousMatrix(0, 0, -10, 0, 0, 0);
+  only.wall.width = only.wall.height = only.wall.thickness = 0.001;
+  only.floor.enabled = false;
+  only.extras = robot;
+  OsmesaRenderer alone(only, cam);
+  const IdealFrame f = alone.render(wMv, false);
+  unsigned int covered = 0, outside = 0;
+  for (unsigned int v = 0; v < f.height; ++v)
+    for (unsigned int u = 0; u < f.width; ++u)
+      if (f.depth[size_t(v) * f.width + u] > 0) {
+        ++covered;
+        outside += !(u >= w.u0 && u < w.u1() && v >= w.v0 && v < w.v1());
+      }
+  EXPECT_GT(covered, 1000u);
+  EXPECT_EQ(outside, 0u);
+  EXPECT_TRUE(view.window({}).empty());
+  // A shape reaching behind the viewpoint may cover anything: the whole picture.
+  Primitive behind = robot.front();
+  behind.wMp = wMv * vpHomogeneousMatrix(0, 0, 0.01, 0, 0, 0);
+  EXPECT_TRUE(view.window({behind}) == ImageWindow::all(cam.width, cam.height));
+}

@@ -2,7 +2,6 @@
 #include "video/FrameComposer.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -10,6 +9,7 @@
 #include <visp3/core/vpMath.h>
 
 #include "video/DepthPanel.h"
+#include "video/ThreadCpuClock.h"
 
 namespace p2pvs
 {
@@ -22,9 +22,11 @@ const cv::Scalar kRed(40, 40, 220);
 const cv::Scalar kGreen(40, 150, 40);
 const cv::Scalar kHoleMarker(0, 200, 255); // amber, distinct from the wall and the orange arm
 
-double msSince(std::chrono::steady_clock::time_point t0)
+// The stages are timed in the thread's CPU time: the encoder's thread shares the core, and a wall clock here would
+// charge each stage with whatever encoding preempted it.
+double msSince(double t0)
 {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return threadCpuMs() - t0;
 }
 
 double norm3(const vpColVector &v, unsigned int first)
@@ -112,16 +114,16 @@ FrameComposer::~FrameComposer() = default;
 const cv::Mat &FrameComposer::compose(const VideoFrameInput &in)
 {
   const CycleRecord &r = *in.record;
-  auto t0 = std::chrono::steady_clock::now();
+  double t0 = threadCpuMs();
   cv::Mat ov = m_frame(m_layout.outside);
   m_outside->render(in.robot, ov);
   m_times.outside += msSince(t0);
 
-  t0 = std::chrono::steady_clock::now();
+  t0 = threadCpuMs();
   drawCamera(in);
   m_times.camera += msSince(t0);
 
-  t0 = std::chrono::steady_clock::now();
+  t0 = threadCpuMs();
   const double fs = std::clamp(m_layout.outside.height / 900.0, 0.35, 0.6);
   cv::Point2d hole;
   if (m_outside->project(m_wPhole, hole)) {
@@ -218,8 +220,7 @@ void FrameComposer::drawStatus(const CycleRecord &r)
     meas += fmt(", age %.0f ms", 1000 * r.measurementAge);
   if (r.outlier)
     meas += ", OUTLIER rejected";
-  text(s, meas + "; robot " + robotName(m_config.robot) + ", camera " + cameraName(m_config.camera), {6, y}, fs,
-       kText);
+  text(s, meas + "; robot " + robotName(m_config.robot) + ", camera " + cameraName(m_config.camera), {6, y}, fs, kText);
   y += line;
   if (!r.robotMessage.empty() && y < s.rows)
     text(s, "robot: " + r.robotMessage, {6, y}, fs, kRed);

@@ -11,12 +11,12 @@
 #include <p2pvs/sim/D435.h>
 #include <p2pvs/sim/OsmesaRenderer.h>
 
-#include <p2pvs/loop/RunSpec.h>
-#include <p2pvs/loop/ServoLoop.h>
 #include "video/DepthPanel.h"
 #include "video/OutsideView.h"
 #include "video/TracePlot.h"
 #include "video/VideoLayout.h"
+#include <p2pvs/loop/RunSpec.h>
+#include <p2pvs/loop/ServoLoop.h>
 
 namespace p2pvs
 {
@@ -30,7 +30,7 @@ struct VideoFrameInput {
   const CameraModel *depthCamera = nullptr; //!< the camera of that frame
 };
 
-//! Milliseconds spent per stage, summed over the frames composed.
+//! Milliseconds of the composing thread's CPU time spent per stage, summed over the frames composed.
 struct ComposeTimes {
   double outside = 0, camera = 0, drawing = 0;
   unsigned int frames = 0;
@@ -49,8 +49,8 @@ public:
     scene: what the outside view shows; wMv: its fixed viewpoint; depthCamera: the camera whose depth is shown (the
     ideal mode renders it at the panel's size).
   */
-  FrameComposer(const cv::Size &frameSize, const RunSpec &config, const Scene &scene,
-                const vpHomogeneousMatrix &wMv, const CameraModel &depthCamera, std::string title);
+  FrameComposer(const cv::Size &frameSize, const RunSpec &config, const Scene &scene, const vpHomogeneousMatrix &wMv,
+                const CameraModel &depthCamera, std::string title);
   ~FrameComposer();
 
   //! The frame for this input (BGR, frameSize); the reference stays valid until the next call.

@@ -111,25 +111,79 @@ OutsideView::OutsideView(const Scene &scene, const CameraModel &camera, const vp
 {
 }
 
+ImageWindow OutsideView::window(const std::vector<Primitive> &extras) const
+{
+  const CameraModel &cam = camera();
+  const ImageWindow all = ImageWindow::all(cam.width, cam.height);
+  if (extras.empty())
+    return {};
+  const vpHomogeneousMatrix vMw = m_wMv.inverse();
+  const vpCameraParameters &K = cam.intrinsics;
+  double uMin = 1e300, uMax = -1e300, vMin = 1e300, vMax = -1e300;
+  for (const Primitive &p : extras) {
+    // The unit box and the unit cylinder both lie inside the box of the primitive's sizes.
+    const vpHomogeneousMatrix vMp = vMw * p.wMp;
+    for (int i = 0; i < 8; ++i) {
+      const vpTranslationVector c =
+          vMp * vpTranslationVector(0.5 * p.sizeX * ((i & 1) ? 1 : -1), 0.5 * p.sizeY * ((i & 2) ? 1 : -1),
+                                    0.5 * p.sizeZ * ((i & 4) ? 1 : -1));
+      if (c[2] < 2 * OsmesaRenderer::nearPlane)
+        return all; // a corner near or behind the viewpoint: clipped faces may reach anywhere
+      const double u = K.get_u0() + K.get_px() * c[0] / c[2], v = K.get_v0() + K.get_py() * c[1] / c[2];
+      uMin = std::min(uMin, u);
+      uMax = std::max(uMax, u);
+      vMin = std::min(vMin, v);
+      vMax = std::max(vMax, v);
+    }
+  }
+  // A pixel is drawn when its centre (u, v integer) is inside a projected triangle, so inside the corners' box; two
+  // pixels more on each side for the rasteriser's fixed-point snapping.
+  const double W = cam.width, H = cam.height;
+  if (uMax < -2 || vMax < -2 || uMin > W + 2 || vMin > H + 2)
+    return {};
+  const auto lo = [](double x, double n) { return static_cast<unsigned int>(std::clamp(std::floor(x) - 2, 0.0, n)); };
+  const auto hi = [](double x, double n) { return static_cast<unsigned int>(std::clamp(std::ceil(x) + 3, 0.0, n)); };
+  const unsigned int u0 = lo(uMin, W), v0 = lo(vMin, H), u1 = hi(uMax, W), v1 = hi(vMax, H);
+  return u1 > u0 && v1 > v0 ? ImageWindow{u0, v0, u1 - u0, v1 - v0} : ImageWindow{};
+}
+
 void OutsideView::render(const std::vector<Primitive> &extras, cv::Mat &out)
 {
-  if (m_background.rgb.empty())
-    m_scene.render(m_wMv, m_background, true);
-  m_robot.setExtras(extras);
-  m_robot.render(m_wMv, m_frame, true);
-  const int W = static_cast<int>(m_frame.width), H = static_cast<int>(m_frame.height);
+  const int W = static_cast<int>(camera().width), H = static_cast<int>(camera().height);
   CV_Assert(out.cols == W && out.rows == H && out.type() == CV_8UC3);
+  if (m_backgroundBgr.empty()) {
+    m_scene.render(m_wMv, m_background, true);
+    m_backgroundBgr.create(H, W, CV_8UC3);
+    const std::uint8_t *rgb = m_background.rgb.data();
+    for (int y = 0; y < H; ++y) {
+      std::uint8_t *o = m_backgroundBgr.ptr<std::uint8_t>(y);
+      for (int x = 0; x < W; ++x, rgb += 3, o += 3) { // RGB to BGR
+        o[0] = rgb[2];
+        o[1] = rgb[1];
+        o[2] = rgb[0];
+      }
+    }
+  }
+  // Only the robot moves, and it covers a part of the picture: the rest is the kept scene, and the robot is rendered
+  // in the window its corners project to (the renderer's pixels there are those of a whole-frame render).
+  m_backgroundBgr.copyTo(out);
+  const ImageWindow win = window(extras);
+  if (win.empty())
+    return;
+  m_robot.setExtras(extras);
+  m_robot.render(m_wMv, win, m_frame, true);
   const float *robotDepth = m_frame.depth.data(), *sceneDepth = m_background.depth.data();
-  const std::uint8_t *robot = m_frame.rgb.data(), *scene = m_background.rgb.data();
-  for (int y = 0; y < H; ++y) {
-    std::uint8_t *o = out.ptr<std::uint8_t>(y); // a view into the video frame: rows are not contiguous
-    for (int x = 0; x < W; ++x) {
+  const std::uint8_t *robot = m_frame.rgb.data();
+  for (unsigned int y = win.v0; y < win.v1(); ++y) {
+    std::uint8_t *o = out.ptr<std::uint8_t>(static_cast<int>(y)); // a view into the video frame: not contiguous
+    for (unsigned int x = win.u0; x < win.u1(); ++x) {
       const size_t i = size_t(y) * W + x;
       const float r = robotDepth[i], s = sceneDepth[i];
-      const std::uint8_t *src = r > 0 && (s == 0 || r < s) ? robot + 3 * i : scene + 3 * i;
-      o[3 * x] = src[2]; // RGB to BGR
-      o[3 * x + 1] = src[1];
-      o[3 * x + 2] = src[0];
+      if (r > 0 && (s == 0 || r < s)) {
+        o[3 * x] = robot[3 * i + 2]; // RGB to BGR
+        o[3 * x + 1] = robot[3 * i + 1];
+        o[3 * x + 2] = robot[3 * i];
+      }
     }
   }
 }

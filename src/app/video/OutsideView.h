@@ -31,7 +31,8 @@ CameraModel pinholeCamera(unsigned int width, unsigned int height, double hfov);
 
 /*!
   The outside view from its fixed viewpoint. Only the robot moves: the scene without it is rendered once (colour
-  and depth), and each frame renders the robot alone and lays it over that picture where it is nearer. Without
+  and depth), and each frame renders the robot alone, in the window its shapes project to, and lays it over that
+  picture where it is nearer. Without
   anti-aliasing this is the picture one render of both would give (a tie in depth goes to the scene, as GL_LESS
   gives it to what was drawn first).
 */
@@ -47,11 +48,17 @@ public:
 
   const vpHomogeneousMatrix &wMv() const { return m_wMv; }
   const CameraModel &camera() const { return m_robot.camera(); }
+  /*!
+    The pixels the extras can cover: the box of their primitives' projected corners, with a margin; the whole picture
+    when a corner is near or behind the viewpoint, empty when they are all outside it.
+  */
+  ImageWindow window(const std::vector<Primitive> &extras) const;
 
 private:
   OsmesaRenderer m_scene, m_robot; //!< the scene without extras; nothing but the extras
   vpHomogeneousMatrix m_wMv;
   IdealFrame m_background, m_frame;
+  cv::Mat m_backgroundBgr; //!< m_background's colour, as the video wants it
 };
 
 } // namespace p2pvs

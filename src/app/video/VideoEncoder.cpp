@@ -4,8 +4,11 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+
+#include <pthread.h>
 #include <stdexcept>
 
+#include "video/LibavSink.h"
 #include "video/ThreadCpuClock.h"
 
 namespace p2pvs
@@ -19,47 +22,8 @@ double msSince(std::chrono::steady_clock::time_point t0)
 }
 } // namespace
 
-Mp4Sink::Mp4Sink(const std::string &path, const cv::Size &size, double fps) : m_path(path)
-{
-  if (size.width % 2 || size.height % 2)
-    throw std::runtime_error("video: " + path + ": H.264 needs an even frame size");
-  if (!std::filesystem::path(path).parent_path().empty())
-    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  // 'avc1' is the MP4 tag of H.264; OpenCV's FFmpeg backend maps it to libx264 (or another H.264 encoder).
-  const struct {
-    const char *fourcc, *codec;
-  } tries[] = {{"avc1", "h264"}, {"mp4v", "mpeg4"}};
-  for (const auto &t : tries) {
-    const int fourcc = cv::VideoWriter::fourcc(t.fourcc[0], t.fourcc[1], t.fourcc[2], t.fourcc[3]);
-    if (m_writer.open(path, cv::CAP_FFMPEG, fourcc, fps, size, true)) {
-      m_codec = t.codec;
-      break;
-    }
-  }
-  if (m_codec.empty())
-    throw std::runtime_error("video: " + path +
-                             ": OpenCV's FFmpeg backend opens neither H.264 ('avc1') nor MPEG-4 ('mp4v') for writing "
-                             "(is OpenCV built with FFmpeg, and FFmpeg with libx264?)");
-  if (m_codec != "h264")
-    std::cerr << "warning: video: H.264 is not available here; " << path << " is MPEG-4 Part 2 (mp4v)\n";
-}
-
-void Mp4Sink::write(const cv::Mat &bgr)
-{
-  m_writer.write(bgr);
-}
-
-void Mp4Sink::close()
-{
-  m_writer.release(); // flushes the encoder's delayed frames and writes the MP4 index
-  std::error_code ec;
-  const auto bytes = std::filesystem::file_size(m_path, ec);
-  if (ec || bytes == 0)
-    throw std::runtime_error("video: " + m_path + ": nothing was written");
-}
-
 VideoEncoder::VideoEncoder(const std::string &path, const cv::Size &size, double fps, std::size_t queueDepth)
-    : VideoEncoder(std::make_unique<Mp4Sink>(path, size, fps), path, size, queueDepth)
+    : VideoEncoder(std::make_unique<LibavSink>(path, size, fps), path, size, queueDepth)
 {
 }
 
@@ -139,6 +103,7 @@ void VideoEncoder::submit(cv::Mat &&bgr)
 
 void VideoEncoder::work()
 {
+  pthread_setname_np(pthread_self(), "p2pvs-encoder"); // a name profilers and top show
   std::unique_lock<std::mutex> lock(m_mutex);
   for (;;) {
     m_changed.wait(lock, [&] { return m_stop || !m_queue.empty(); });

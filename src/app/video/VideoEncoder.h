@@ -11,7 +11,6 @@
 #include <vector>
 
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 
 namespace p2pvs
 {
@@ -28,25 +27,6 @@ public:
 };
 
 /*!
-  An MP4 file written through OpenCV's VideoWriter with its FFmpeg backend: H.264 ('avc1', libx264) when this
-  OpenCV's FFmpeg has it, else MPEG-4 Part 2 ('mp4v') with a warning on stderr. Throws std::runtime_error when
-  neither opens or when close() finds no video on disk.
-*/
-class Mp4Sink : public FrameSink
-{
-public:
-  Mp4Sink(const std::string &path, const cv::Size &size, double fps);
-  void write(const cv::Mat &bgr) override;
-  void close() override;
-  std::string codec() const override { return m_codec; } //!< "h264" or "mpeg4"
-
-private:
-  std::string m_path;
-  cv::VideoWriter m_writer;
-  std::string m_codec;
-};
-
-/*!
   Encodes frames on a thread of its own, so that the caller only waits when `queueDepth` frames are already waiting
   (then it blocks until one is taken: memory stays bounded, no frame is dropped). Frames go to the sink in the order
   given. An error of the sink on the thread is kept and thrown (std::runtime_error naming the file) by the next
@@ -56,7 +36,7 @@ private:
 class VideoEncoder
 {
 public:
-  //! The MP4 at `path` (Mp4Sink).
+  //! The MP4 at `path` (LibavSink: H.264 by libx264, veryfast).
   VideoEncoder(const std::string &path, const cv::Size &size, double fps, std::size_t queueDepth = kQueueDepth);
   //! Any sink; `name` stands for it in messages.
   VideoEncoder(std::unique_ptr<FrameSink> sink, const std::string &name, const cv::Size &size,

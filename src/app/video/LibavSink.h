@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "video/VideoEncoder.h"
+
+namespace p2pvs
+{
+
+//! How LibavSink asks libx264 to encode: its speed preset, its tune and the constant rate factor.
+struct H264Settings {
+  /*!
+    x264's "veryfast": about a third of the CPU time of the default "medium" (no trellis, one reference frame, a
+    cheaper motion search), and on these pictures (flat colours, sharp edges, little motion) the same to the eye.
+  */
+  std::string preset = "veryfast";
+  //! "animation": deblocks less and spends bits on flat areas, as cartoons (and plots and renders) want.
+  std::string tune = "animation";
+  /*!
+    Constant rate factor: 0 lossless, 51 worst, x264's default 23. 20 keeps the plots' one-pixel lines and the
+    small text as sharp as the OpenCV writer's default did.
+  */
+  int crf = 20;
+};
+
+/*!
+  An MP4 written with FFmpeg's libraries directly (libavformat's mp4 muxer, libavcodec's libx264, libswscale for
+  BGR to YUV 4:2:0): unlike OpenCV's VideoWriter, the preset, tune and rate factor are ours to choose. Without
+  libx264 in this FFmpeg, MPEG-4 Part 2 with a warning on stderr; throws std::runtime_error when neither opens or when
+  close() finds no video on disk. x264 runs in one thread: the encoder's own thread already runs beside the loop.
+*/
+class LibavSink : public FrameSink
+{
+public:
+  LibavSink(const std::string &path, const cv::Size &size, double fps, const H264Settings &h264 = {});
+  ~LibavSink() override;
+  void write(const cv::Mat &bgr) override;
+  void close() override;
+  std::string codec() const override { return m_codec; } //!< "h264" or "mpeg4"
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> m;
+  std::string m_path, m_codec;
+};
+
+} // namespace p2pvs
