@@ -220,11 +220,14 @@ TEST(VideoEncoder, TheH264KeepsThinLinesAndSmallTextAndUsesTheChosenPreset)
       enc.write(f);
     enc.close();
   }
-  // x264 writes its settings into the stream: the preset's choices (no trellis, one reference) and our rate factor.
+  // x264 writes its settings into the stream: the preset's choices (no CABAC, no trellis, one reference, no
+  // deblocking) and our rate factor.
   std::ifstream in(p, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(bytes.find("cabac=0"), std::string::npos);
   EXPECT_NE(bytes.find("trellis=0"), std::string::npos);
   EXPECT_NE(bytes.find("ref=1"), std::string::npos);
+  EXPECT_NE(bytes.find("deblock=0"), std::string::npos);
   EXPECT_NE(bytes.find("crf=20.0"), std::string::npos);
   // 35 dB of PSNR and more is where a coding error stops being visible; the 4:2:0 chroma of the colour lines costs
   // the most.

@@ -284,3 +284,30 @@ TEST(VideoOutsideView, TheRobotsWindowHoldsEveryPixelItCovers)
   behind.wMp = wMv * vpHomogeneousMatrix(0, 0, 0.01, 0, 0, 0);
   EXPECT_TRUE(view.window({behind}) == ImageWindow::all(cam.width, cam.height));
 }
+
+TEST(VideoOutsideView, ARobotAtRestGivesTheSamePictureAndAMoveIsShown)
+{
+  const RunSpec c = loadRunSpecFile("config/paper_experiment.yaml");
+  const Rig rig = makeRig(c);
+  const Scene scene = videoScene(c, rig);
+  const CameraModel cam = pinholeCamera(480, 300, kOutsideFov);
+  const vpHomogeneousMatrix wMv = videoViewpoint(c, rig, scene, cam);
+  OutsideView view(scene, cam, wMv);
+  const auto toolAt = [&](double dx) {
+    const vpHomogeneousMatrix wMc = c.wMh * (c.initialCMh * vpHomogeneousMatrix(dx, 0, 0, 0, 0, 0)).inverse();
+    return toolPrimitives(wMc, wMc * c.cMt);
+  };
+  cv::Mat first(300, 480, CV_8UC3), again(300, 480, CV_8UC3), moved(300, 480, CV_8UC3);
+  view.render(toolAt(0), first);
+  view.render(toolAt(1e-7), again); // 0.1 micrometre: far below a pixel
+  EXPECT_EQ(view.reused(), 1u);
+  EXPECT_EQ(cv::norm(first, again, cv::NORM_INF), 0.0);
+  view.render(toolAt(0.02), moved); // 2 cm: several pixels
+  EXPECT_EQ(view.reused(), 1u);
+  EXPECT_GT(cv::norm(first, moved, cv::NORM_L1), 0.0);
+  // And the moved picture is the one a render of both gives.
+  Scene both = scene;
+  both.extras = toolAt(0.02);
+  OsmesaRenderer one(both, cam);
+  EXPECT_EQ(cv::norm(colourToMat(one.render(wMv, true)), moved, cv::NORM_INF), 0.0);
+}

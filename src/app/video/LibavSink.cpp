@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "video/LibavSink.h"
 
+#include "video/ThreadCpuClock.h"
+
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
@@ -190,7 +192,9 @@ void LibavSink::write(const cv::Mat &bgr)
     m->fail("frame buffer", r);
   const std::uint8_t *src[1] = {bgr.data};
   const int stride[1] = {static_cast<int>(bgr.step[0])};
+  const double t0 = threadCpuMs();
   sws_scale(m->sws, src, stride, 0, bgr.rows, m->frame->data, m->frame->linesize);
+  m_convertMs += threadCpuMs() - t0;
   m->frame->pts = m->next++;
   m->send(m->frame);
 }

@@ -14,15 +14,16 @@ namespace p2pvs
 //! How LibavSink asks libx264 to encode: its speed preset, its tune and the constant rate factor.
 struct H264Settings {
   /*!
-    x264's "veryfast": about a third of the CPU time of the default "medium" (no trellis, one reference frame, a
-    cheaper motion search), and on these pictures (flat colours, sharp edges, little motion) the same to the eye.
+    x264's "ultrafast": a fifth of the CPU time of the default "medium" (no CABAC, no B-frames, no deblocking, the
+    cheapest motion search), some three times the bits at the same rate factor, and on these pictures (flat colours,
+    sharp edges, little motion) the same to the eye: bench_video_encode measures both on a recorded run.
   */
-  std::string preset = "veryfast";
+  std::string preset = "ultrafast";
   //! "animation": deblocks less and spends bits on flat areas, as cartoons (and plots and renders) want.
   std::string tune = "animation";
   /*!
     Constant rate factor: 0 lossless, 51 worst, x264's default 23. 20 keeps the plots' one-pixel lines and the
-    small text as sharp as the OpenCV writer's default did.
+    small text as sharp as the "medium" preset at 23 did (OpenCV's writer, before).
   */
   int crf = 20;
 };
@@ -41,11 +42,14 @@ public:
   void write(const cv::Mat &bgr) override;
   void close() override;
   std::string codec() const override { return m_codec; } //!< "h264" or "mpeg4"
+  //! CPU time (ms) of the writing thread in the BGR to YUV conversion, summed over the frames.
+  double convertMs() const { return m_convertMs; }
 
 private:
   struct Impl;
   std::unique_ptr<Impl> m;
   std::string m_path, m_codec;
+  double m_convertMs = 0;
 };
 
 } // namespace p2pvs

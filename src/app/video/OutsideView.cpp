@@ -111,15 +111,11 @@ OutsideView::OutsideView(const Scene &scene, const CameraModel &camera, const vp
 {
 }
 
-ImageWindow OutsideView::window(const std::vector<Primitive> &extras) const
+bool OutsideView::projectCorners(const std::vector<Primitive> &extras, std::vector<cv::Point2d> &uv) const
 {
-  const CameraModel &cam = camera();
-  const ImageWindow all = ImageWindow::all(cam.width, cam.height);
-  if (extras.empty())
-    return {};
+  uv.clear();
   const vpHomogeneousMatrix vMw = m_wMv.inverse();
-  const vpCameraParameters &K = cam.intrinsics;
-  double uMin = 1e300, uMax = -1e300, vMin = 1e300, vMax = -1e300;
+  const vpCameraParameters &K = camera().intrinsics;
   for (const Primitive &p : extras) {
     // The unit box and the unit cylinder both lie inside the box of the primitive's sizes.
     const vpHomogeneousMatrix vMp = vMw * p.wMp;
@@ -128,13 +124,26 @@ ImageWindow OutsideView::window(const std::vector<Primitive> &extras) const
           vMp * vpTranslationVector(0.5 * p.sizeX * ((i & 1) ? 1 : -1), 0.5 * p.sizeY * ((i & 2) ? 1 : -1),
                                     0.5 * p.sizeZ * ((i & 4) ? 1 : -1));
       if (c[2] < 2 * OsmesaRenderer::nearPlane)
-        return all; // a corner near or behind the viewpoint: clipped faces may reach anywhere
-      const double u = K.get_u0() + K.get_px() * c[0] / c[2], v = K.get_v0() + K.get_py() * c[1] / c[2];
-      uMin = std::min(uMin, u);
-      uMax = std::max(uMax, u);
-      vMin = std::min(vMin, v);
-      vMax = std::max(vMax, v);
+        return false;
+      uv.emplace_back(K.get_u0() + K.get_px() * c[0] / c[2], K.get_v0() + K.get_py() * c[1] / c[2]);
     }
+  }
+  return true;
+}
+
+ImageWindow OutsideView::windowOf(bool inFront, const std::vector<cv::Point2d> &uv) const
+{
+  const CameraModel &cam = camera();
+  if (!inFront)
+    return ImageWindow::all(cam.width, cam.height); // clipped faces may reach anywhere
+  if (uv.empty())
+    return {};
+  double uMin = 1e300, uMax = -1e300, vMin = 1e300, vMax = -1e300;
+  for (const cv::Point2d &p : uv) {
+    uMin = std::min(uMin, p.x);
+    uMax = std::max(uMax, p.x);
+    vMin = std::min(vMin, p.y);
+    vMax = std::max(vMax, p.y);
   }
   // A pixel is drawn when its centre (u, v integer) is inside a projected triangle, so inside the corners' box; two
   // pixels more on each side for the rasteriser's fixed-point snapping.
@@ -145,6 +154,13 @@ ImageWindow OutsideView::window(const std::vector<Primitive> &extras) const
   const auto hi = [](double x, double n) { return static_cast<unsigned int>(std::clamp(std::ceil(x) + 3, 0.0, n)); };
   const unsigned int u0 = lo(uMin, W), v0 = lo(vMin, H), u1 = hi(uMax, W), v1 = hi(vMax, H);
   return u1 > u0 && v1 > v0 ? ImageWindow{u0, v0, u1 - u0, v1 - v0} : ImageWindow{};
+}
+
+ImageWindow OutsideView::window(const std::vector<Primitive> &extras) const
+{
+  std::vector<cv::Point2d> uv;
+  const bool inFront = projectCorners(extras, uv);
+  return windowOf(inFront, uv);
 }
 
 void OutsideView::render(const std::vector<Primitive> &extras, cv::Mat &out)
@@ -164,28 +180,43 @@ void OutsideView::render(const std::vector<Primitive> &extras, cv::Mat &out)
       }
     }
   }
+  std::vector<cv::Point2d> uv;
+  const bool inFront = projectCorners(extras, uv);
+  // A robot at rest (waiting for the servo, converged) gives the last picture again: when no corner of its shapes
+  // moved by kStill of a pixel, no pixel centre can have changed sides of an edge but by that much.
+  bool still = inFront && m_lastInFront && !m_last.empty() && uv.size() == m_lastCorners.size();
+  for (size_t i = 0; still && i < uv.size(); ++i)
+    still = std::abs(uv[i].x - m_lastCorners[i].x) < kStill && std::abs(uv[i].y - m_lastCorners[i].y) < kStill;
+  if (still) {
+    m_last.copyTo(out);
+    ++m_reused;
+    return;
+  }
+  m_lastCorners = uv;
+  m_lastInFront = inFront;
   // Only the robot moves, and it covers a part of the picture: the rest is the kept scene, and the robot is rendered
   // in the window its corners project to (the renderer's pixels there are those of a whole-frame render).
   m_backgroundBgr.copyTo(out);
-  const ImageWindow win = window(extras);
-  if (win.empty())
-    return;
-  m_robot.setExtras(extras);
-  m_robot.render(m_wMv, win, m_frame, true);
-  const float *robotDepth = m_frame.depth.data(), *sceneDepth = m_background.depth.data();
-  const std::uint8_t *robot = m_frame.rgb.data();
-  for (unsigned int y = win.v0; y < win.v1(); ++y) {
-    std::uint8_t *o = out.ptr<std::uint8_t>(static_cast<int>(y)); // a view into the video frame: not contiguous
-    for (unsigned int x = win.u0; x < win.u1(); ++x) {
-      const size_t i = size_t(y) * W + x;
-      const float r = robotDepth[i], s = sceneDepth[i];
-      if (r > 0 && (s == 0 || r < s)) {
-        o[3 * x] = robot[3 * i + 2]; // RGB to BGR
-        o[3 * x + 1] = robot[3 * i + 1];
-        o[3 * x + 2] = robot[3 * i];
+  const ImageWindow win = windowOf(inFront, uv);
+  if (!win.empty()) {
+    m_robot.setExtras(extras);
+    m_robot.render(m_wMv, win, m_frame, true);
+    const float *robotDepth = m_frame.depth.data(), *sceneDepth = m_background.depth.data();
+    const std::uint8_t *robot = m_frame.rgb.data();
+    for (unsigned int y = win.v0; y < win.v1(); ++y) {
+      std::uint8_t *o = out.ptr<std::uint8_t>(static_cast<int>(y)); // a view into the video frame: not contiguous
+      for (unsigned int x = win.u0; x < win.u1(); ++x) {
+        const size_t i = size_t(y) * W + x;
+        const float r = robotDepth[i], s = sceneDepth[i];
+        if (r > 0 && (s == 0 || r < s)) {
+          o[3 * x] = robot[3 * i + 2]; // RGB to BGR
+          o[3 * x + 1] = robot[3 * i + 1];
+          o[3 * x + 2] = robot[3 * i];
+        }
       }
     }
   }
+  out.copyTo(m_last);
 }
 
 bool OutsideView::project(const vpTranslationVector &wP, cv::Point2d &uv) const

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
 #include <visp3/core/vpColVector.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
 
@@ -32,7 +33,7 @@ CameraModel pinholeCamera(unsigned int width, unsigned int height, double hfov);
 /*!
   The outside view from its fixed viewpoint. Only the robot moves: the scene without it is rendered once (colour
   and depth), and each frame renders the robot alone, in the window its shapes project to, and lays it over that
-  picture where it is nearer. Without
+  picture where it is nearer. While the robot does not move, the last picture is given again. Without
   anti-aliasing this is the picture one render of both would give (a tie in depth goes to the scene, as GL_LESS
   gives it to what was drawn first).
 */
@@ -53,12 +54,24 @@ public:
     when a corner is near or behind the viewpoint, empty when they are all outside it.
   */
   ImageWindow window(const std::vector<Primitive> &extras) const;
+  //! How many render() calls gave the last picture again (the robot had not moved).
+  unsigned int reused() const { return m_reused; }
+  //! A corner's move (pixels, in u and in v) under which the robot counts as still.
+  static constexpr double kStill = 0.05;
 
 private:
+  //! The corners of the extras' boxes in the picture; false when one is near or behind the viewpoint.
+  bool projectCorners(const std::vector<Primitive> &extras, std::vector<cv::Point2d> &uv) const;
+  ImageWindow windowOf(bool inFront, const std::vector<cv::Point2d> &uv) const;
+
   OsmesaRenderer m_scene, m_robot; //!< the scene without extras; nothing but the extras
   vpHomogeneousMatrix m_wMv;
   IdealFrame m_background, m_frame;
   cv::Mat m_backgroundBgr; //!< m_background's colour, as the video wants it
+  cv::Mat m_last;          //!< the last picture, and the corners it was rendered for
+  std::vector<cv::Point2d> m_lastCorners;
+  bool m_lastInFront = false;
+  unsigned int m_reused = 0;
 };
 
 } // namespace p2pvs

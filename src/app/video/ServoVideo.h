@@ -8,8 +8,8 @@
 
 #include <p2pvs/sim/Robot.h>
 
-#include <p2pvs/loop/RunSpec.h>
 #include "video/VideoRecorder.h"
+#include <p2pvs/loop/RunSpec.h>
 
 namespace p2pvs
 {

@@ -36,7 +36,7 @@ public:
 class VideoEncoder
 {
 public:
-  //! The MP4 at `path` (LibavSink: H.264 by libx264, veryfast).
+  //! The MP4 at `path` (LibavSink: H.264 by libx264, ultrafast).
   VideoEncoder(const std::string &path, const cv::Size &size, double fps, std::size_t queueDepth = kQueueDepth);
   //! Any sink; `name` stands for it in messages.
   VideoEncoder(std::unique_ptr<FrameSink> sink, const std::string &name, const cv::Size &size,

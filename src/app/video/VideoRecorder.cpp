@@ -3,9 +3,8 @@
 
 #include <cstdio>
 
-
-#include <p2pvs/config/SceneConfig.h>
 #include "video/RobotDrawing.h"
+#include <p2pvs/config/SceneConfig.h>
 
 namespace p2pvs
 {
@@ -32,8 +31,7 @@ Scene videoScene(const RunSpec &config, const Rig &rig)
   return loadScene(ConfigNode::loadString(yaml, "(video scene)"), config.wMh);
 }
 
-vpHomogeneousMatrix videoViewpoint(const RunSpec &config, const Rig &rig, const Scene &scene,
-                                   const CameraModel &camera)
+vpHomogeneousMatrix videoViewpoint(const RunSpec &config, const Rig &rig, const Scene &scene, const CameraModel &camera)
 {
   std::vector<vpTranslationVector> pts;
   const Wall &w = scene.wall;
@@ -64,8 +62,8 @@ vpHomogeneousMatrix videoViewpoint(const RunSpec &config, const Rig &rig, const 
   return fitOutsideView(pts, up, vpColVector(towards), camera);
 }
 
-VideoRecorder::VideoRecorder(const VideoSettings &settings, const RunSpec &config, const Rig &rig,
-                             const Scene &scene, const CameraModel &depthCamera)
+VideoRecorder::VideoRecorder(const VideoSettings &settings, const RunSpec &config, const Rig &rig, const Scene &scene,
+                             const CameraModel &depthCamera)
     : m_settings(settings), m_config(config), m_rig(rig), m_schedule(settings.fps)
 {
   const VideoLayout layout = makeVideoLayout(settings.size, cv::Size(int(depthCamera.width), int(depthCamera.height)));

@@ -11,12 +11,12 @@
 #include <p2pvs/sim/Robot.h>
 #include <p2pvs/sim/Scene.h>
 
-#include <p2pvs/loop/RunSpec.h>
-#include <p2pvs/loop/Rig.h>
-#include <p2pvs/loop/ServoLoop.h>
 #include "video/FrameComposer.h"
 #include "video/FrameSchedule.h"
 #include "video/VideoEncoder.h"
+#include <p2pvs/loop/Rig.h>
+#include <p2pvs/loop/RunSpec.h>
+#include <p2pvs/loop/ServoLoop.h>
 
 namespace p2pvs
 {
