@@ -4,12 +4,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include <limits>
+
 #include <pcl/ModelCoefficients.h>
+#include <pcl/PointIndices.h>
+#include <pcl/common/common.h>
 #include <pcl/features/normal_3d.h>
-#include <pcl/sample_consensus/method_types.h>
-#include <pcl/sample_consensus/model_types.h>
+#include <pcl/sample_consensus/ransac.h>
+#include <pcl/sample_consensus/sac_model_cylinder.h>
 #include <pcl/search/kdtree.h>
-#include <pcl/segmentation/sac_segmentation.h>
 
 #include "DepthCloud.h"
 
@@ -18,6 +21,53 @@ namespace p2pvs
 
 namespace
 {
+
+/*!
+  PCL's cylinder model with the same inlier count, found faster. A point is an inlier when
+  \f[ w\,\theta_i + (1 - w)\,\big|\,d(p_i, \text{axis}) - R\,\big| < t, \f]
+  theta_i the angle between its normal and the radial direction (folded to [0, pi/2]), w the normal's weight. PCL
+  computes theta_i with an arc cosine for every point that passes the distance term; but w theta_i < t already
+  needs |cos theta_i| > cos(t / w), a few degrees, which most points of a wrong model miss. Those are dropped on
+  the cosine alone, with a margin far above single-precision rounding; the others go through PCL's own
+  arithmetic, so the count, and with it every RANSAC decision, is PCL's.
+*/
+class CountingCylinder : public pcl::SampleConsensusModelCylinder<pcl::PointXYZ, pcl::Normal>
+{
+public:
+  using Base = pcl::SampleConsensusModelCylinder<pcl::PointXYZ, pcl::Normal>;
+  explicit CountingCylinder(const Cloud::ConstPtr &cloud) : Base(cloud, false) {}
+
+  std::size_t countWithinDistance(const Eigen::VectorXf &model, const double threshold) const override
+  {
+    if (!isModelValid(model))
+      return 0;
+    const double w = normal_distance_weight_;
+    const double maxAngle = w > 0 ? threshold / w : std::numeric_limits<double>::infinity();
+    const double cosFloor = maxAngle < 0.5 * M_PI ? std::cos(maxAngle) - 1e-5 : -1.0;
+    const Eigen::Vector4f linePt(model[0], model[1], model[2], 0), lineDir(model[3], model[4], model[5], 0);
+    const float ptDotDir = linePt.dot(lineDir);
+    const float dirDotDir = 1.0f / lineDir.dot(lineDir);
+    std::size_t count = 0;
+    for (const int index : *indices_) {
+      const pcl::PointXYZ &q = (*input_)[index];
+      const Eigen::Vector4f pt(q.x, q.y, q.z, 0.0f);
+      const double weightedEuclid = (1.0 - w) * std::abs(pointToLineDistance(pt, model) - model[6]);
+      if (weightedEuclid > threshold)
+        continue;
+      const float k = (pt.dot(lineDir) - ptDotDir) * dirDotDir;
+      const Eigen::Vector4f radial = (pt - (linePt + k * lineDir)).normalized();
+      const pcl::Normal &nq = (*normals_)[index];
+      const Eigen::Vector4f n(nq.normal[0], nq.normal[1], nq.normal[2], 0.0f);
+      if (std::abs(static_cast<double>(n.normalized().dot(radial.normalized()))) < cosFloor)
+        continue;
+      double angle = std::abs(pcl::getAngle3D(n, radial));
+      angle = std::min(angle, M_PI - angle);
+      if (std::abs(w * angle + weightedEuclid) < threshold)
+        ++count;
+    }
+    return count;
+  }
+};
 
 /*!
   The axis direction's covariance of a cylinder (a point c on the axis, the unit axis a, the radius R) fitted to
@@ -126,24 +176,30 @@ std::optional<BoreAxis> fitBoreAxis(const Cloud &cloud, const std::vector<PixelC
 
   const double zHole = mouth.centre.z();
   const double rExpected = 0.5 * params.expectedDiameter;
-  pcl::SACSegmentationFromNormals<pcl::PointXYZ, pcl::Normal> seg;
-  seg.setOptimizeCoefficients(true);
-  seg.setModelType(pcl::SACMODEL_CYLINDER);
+  // What pcl::SACSegmentationFromNormals does for a cylinder (RANSAC, the model refined on its inliers, which are
+  // then selected again), on a model that counts inliers faster.
+  const auto model = std::make_shared<CountingCylinder>(side);
+  model->setInputNormals(sideNormals);
+  model->setRadiusLimits(rExpected * (1 - params.diameterTolerance), rExpected * (1 + params.diameterTolerance));
+  model->setNormalDistanceWeight(0.1);
+  model->setAxis(plane.n.cast<float>());
+  model->setEpsAngle(params.boreMaxTiltDeg * M_PI / 180.0);
+  const double threshold = params.boreSigmas * params.noise.sigma(zHole) + params.noise.quantisation;
   // RANSAC, not MSAC: PCL 1.13's MSAC keeps a first sample whose model breaks the radius (or axis) limits as
   // its best, with a zero penalty, and then finds nothing.
-  seg.setMethodType(pcl::SAC_RANSAC);
-  seg.setNormalDistanceWeight(0.1);
-  seg.setDistanceThreshold(params.boreSigmas * params.noise.sigma(zHole) + params.noise.quantisation);
-  seg.setRadiusLimits(rExpected * (1 - params.diameterTolerance), rExpected * (1 + params.diameterTolerance));
-  seg.setAxis(plane.n.cast<float>());
-  seg.setEpsAngle(params.boreMaxTiltDeg * M_PI / 180.0);
-  seg.setMaxIterations(200);
-  seg.setProbability(0.99);
-  seg.setInputCloud(side);
-  seg.setInputNormals(sideNormals);
+  pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, threshold);
+  ransac.setMaxIterations(200);
+  ransac.setProbability(0.99);
   pcl::PointIndices inliers;
   pcl::ModelCoefficients coefficients;
-  seg.segment(inliers, coefficients);
+  if (ransac.computeModel(0)) {
+    ransac.getInliers(inliers.indices);
+    Eigen::VectorXf coarse(model->getModelSize()), refined(model->getModelSize());
+    ransac.getModelCoefficients(coarse);
+    model->optimizeModelCoefficients(inliers.indices, coarse, refined);
+    coefficients.values.assign(refined.data(), refined.data() + refined.size());
+    model->selectWithinDistance(refined, threshold, inliers.indices);
+  }
   if (coefficients.values.size() != 7) {
     why = "no cylinder through the bore";
     return std::nullopt;

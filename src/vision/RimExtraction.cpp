@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "RimExtraction.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
-
-#include <pcl/search/kdtree.h>
-#include <pcl/segmentation/extract_clusters.h>
+#include <cstdint>
+#include <numeric>
 
 #include "DepthCloud.h"
 
@@ -80,27 +81,92 @@ void extractRimPoints(const Cloud &cloud, const std::vector<PixelClass> &labels,
   }
 }
 
+/*
+  The connected components of the graph joining rim points closer than the tolerance: what PCL's Euclidean cluster
+  extraction finds with a k-d tree, found here with a grid of cells one tolerance wide, so that a point's neighbours
+  are in its own cell and the 26 around it. The arithmetic is FLANN's (single precision, squared distance strictly
+  below the squared tolerance), the clusters are PCL's: each one's indices ascending, the largest first, clusters of
+  one size in PCL's order.
+*/
 std::vector<std::vector<int>> clusterRim(const std::vector<RimPoint> &rim, double tolerance, int minSize)
 {
   std::vector<std::vector<int>> out;
   if (rim.empty())
     return out;
-  Cloud::Ptr cloud(new Cloud);
-  cloud->resize(rim.size());
-  for (std::size_t i = 0; i < rim.size(); ++i)
-    (*cloud)[i].getVector3fMap() = rim[i].onEdge.cast<float>();
-  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
-  tree->setInputCloud(cloud);
-  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-  ec.setClusterTolerance(tolerance);
-  ec.setMinClusterSize(std::max(1, minSize));
-  ec.setMaxClusterSize(static_cast<int>(rim.size()));
-  ec.setSearchMethod(tree);
-  ec.setInputCloud(cloud);
-  std::vector<pcl::PointIndices> clusters;
-  ec.extract(clusters);
-  for (const pcl::PointIndices &c : clusters)
-    out.emplace_back(c.indices.begin(), c.indices.end());
+  const int n = static_cast<int>(rim.size());
+  const float tol = static_cast<float>(tolerance);
+  const float radius2 = static_cast<float>(static_cast<double>(tol) * static_cast<double>(tol));
+  if (!(tol > 0) || !std::isfinite(tol))
+    return out;
+  std::vector<Eigen::Vector3f> p(rim.size());
+  for (int i = 0; i < n; ++i)
+    p[i] = rim[i].onEdge.cast<float>();
+
+  // Cells: a key packing three 21-bit cell coordinates, sorted with the points' indices.
+  constexpr std::int64_t kBias = 1 << 20;
+  const auto cellOf = [&](const Eigen::Vector3f &q) {
+    std::array<std::int64_t, 3> c;
+    for (int k = 0; k < 3; ++k)
+      c[k] = std::clamp(static_cast<std::int64_t>(std::floor(q[k] / tol)), -kBias + 2, kBias - 2);
+    return c;
+  };
+  const auto keyOf = [&](const std::array<std::int64_t, 3> &c) {
+    return ((c[0] + kBias) << 42) | ((c[1] + kBias) << 21) | (c[2] + kBias);
+  };
+  std::vector<std::pair<std::int64_t, int>> cells(rim.size());
+  for (int i = 0; i < n; ++i)
+    cells[i] = {keyOf(cellOf(p[i])), i};
+  std::sort(cells.begin(), cells.end());
+
+  std::vector<int> parent(rim.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto root = [&](int i) {
+    while (parent[i] != i)
+      i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (int i = 0; i < n; ++i) {
+    const std::array<std::int64_t, 3> c = cellOf(p[i]);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const std::int64_t key = keyOf({c[0] + dx, c[1] + dy, c[2] + dz});
+          auto it = std::lower_bound(cells.begin(), cells.end(), std::make_pair(key, 0));
+          for (; it != cells.end() && it->first == key; ++it) {
+            const int j = it->second;
+            if (j <= i)
+              continue;
+            const float ex = p[i].x() - p[j].x(), ey = p[i].y() - p[j].y(), ez = p[i].z() - p[j].z();
+            float d2 = 0;
+            d2 += ex * ex;
+            d2 += ey * ey;
+            d2 += ez * ez;
+            if (d2 < radius2) {
+              const int a = root(i), b = root(j);
+              if (a != b)
+                parent[std::max(a, b)] = std::min(a, b); // a component's root is its smallest index
+            }
+          }
+        }
+  }
+  // Components in the order of their smallest index, as PCL's seeds are taken; indices ascending within each.
+  std::vector<int> slot(rim.size(), -1);
+  std::vector<std::vector<int>> all;
+  for (int i = 0; i < n; ++i) {
+    const int r = root(i);
+    if (slot[r] < 0) {
+      slot[r] = static_cast<int>(all.size());
+      all.emplace_back();
+    }
+    all[slot[r]].push_back(i);
+  }
+  const std::size_t smallest = static_cast<std::size_t>(std::max(1, minSize));
+  for (std::vector<int> &c : all)
+    if (c.size() >= smallest)
+      out.push_back(std::move(c));
+  // PCL's own sort, on the same sequence of sizes: the same order, ties included.
+  std::sort(out.rbegin(), out.rend(),
+            [](const std::vector<int> &a, const std::vector<int> &b) { return a.size() < b.size(); });
   return out;
 }
 
