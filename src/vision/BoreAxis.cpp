@@ -5,6 +5,9 @@
 #include <cmath>
 
 #include <limits>
+#include <numeric>
+#include <utility>
+#include <vector>
 
 #include <pcl/ModelCoefficients.h>
 #include <pcl/PointIndices.h>
@@ -12,7 +15,6 @@
 #include <pcl/features/normal_3d.h>
 #include <pcl/sample_consensus/ransac.h>
 #include <pcl/sample_consensus/sac_model_cylinder.h>
-#include <pcl/search/kdtree.h>
 
 #include "DepthCloud.h"
 
@@ -51,7 +53,9 @@ public:
     for (const int index : *indices_) {
       const pcl::PointXYZ &q = (*input_)[index];
       const Eigen::Vector4f pt(q.x, q.y, q.z, 0.0f);
-      const double weightedEuclid = (1.0 - w) * std::abs(pointToLineDistance(pt, model) - model[6]);
+      // PCL's pointToLineDistance, with the line's vectors built once.
+      const float toAxis = std::sqrt((lineDir.cross3(linePt - pt)).squaredNorm() / lineDir.squaredNorm());
+      const double weightedEuclid = (1.0 - w) * std::abs(toAxis - model[6]);
       if (weightedEuclid > threshold)
         continue;
       const float k = (pt.dot(lineDir) - ptDotDir) * dirDotDir;
@@ -68,6 +72,80 @@ public:
     return count;
   }
 };
+
+/*!
+  What pcl::NormalEstimation with a k-d tree and k neighbours computes (PCL's own plane fit on the same neighbours,
+  in the same order, turned towards the camera), with the neighbours found by a sweep along the cloud's widest
+  axis: the few hundred points of a bore do not pay for building a tree. The neighbours are the k nearest by
+  FLANN's single-precision squared distance, nearest first; only exact ties could be ordered otherwise.
+*/
+void boreNormals(const Cloud &cloud, int k, pcl::PointCloud<pcl::Normal> &out)
+{
+  const int n = static_cast<int>(cloud.size());
+  out.resize(cloud.size());
+  out.is_dense = true;
+  if (n == 0)
+    return;
+  k = std::min(k, n);
+  Eigen::Vector3f lo = cloud[0].getVector3fMap(), hi = lo;
+  for (const pcl::PointXYZ &p : cloud) {
+    lo = lo.cwiseMin(p.getVector3fMap());
+    hi = hi.cwiseMax(p.getVector3fMap());
+  }
+  int axis = 0;
+  (hi - lo).maxCoeff(&axis);
+  std::vector<int> order(cloud.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return cloud[a].data[axis] < cloud[b].data[axis]; });
+  std::vector<int> rank(cloud.size());
+  for (int r = 0; r < n; ++r)
+    rank[order[r]] = r;
+
+  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> plane; // only for its per-point fit
+  std::vector<std::pair<float, int>> best;
+  best.reserve(static_cast<std::size_t>(k) + 1);
+  pcl::Indices neighbours(static_cast<std::size_t>(k));
+  const auto distance2 = [&](int a, int b) {
+    float d = 0, e;
+    for (int c = 0; c < 3; ++c) {
+      e = cloud[a].data[c] - cloud[b].data[c];
+      d += e * e;
+    }
+    return d;
+  };
+  for (int i = 0; i < n; ++i) {
+    best.clear();
+    const auto offer = [&](int j) {
+      const float d = distance2(i, j);
+      if (static_cast<int>(best.size()) == k && !(d < best.back().first))
+        return;
+      const std::pair<float, int> e{d, j};
+      best.insert(std::upper_bound(best.begin(), best.end(), e), e);
+      if (static_cast<int>(best.size()) > k)
+        best.pop_back();
+    };
+    const float x = cloud[i].data[axis];
+    // Outwards from the point in both directions, until the gap along the axis alone exceeds the k-th distance.
+    for (int lower = rank[i], upper = rank[i] + 1; lower >= 0 || upper < n;) {
+      const float gl = lower >= 0 ? x - cloud[order[lower]].data[axis] : std::numeric_limits<float>::infinity();
+      const float gu = upper < n ? cloud[order[upper]].data[axis] - x : std::numeric_limits<float>::infinity();
+      const bool takeLower = gl <= gu;
+      const float gap = takeLower ? gl : gu;
+      if (static_cast<int>(best.size()) == k && gap * gap > best.back().first)
+        break;
+      offer(takeLower ? order[lower--] : order[upper++]);
+    }
+    for (int r = 0; r < k; ++r)
+      neighbours[r] = best[r].second;
+    pcl::Normal &o = out[i];
+    if (!plane.computePointNormal(cloud, neighbours, o.normal_x, o.normal_y, o.normal_z, o.curvature)) {
+      o.normal_x = o.normal_y = o.normal_z = o.curvature = std::numeric_limits<float>::quiet_NaN();
+      out.is_dense = false;
+      continue;
+    }
+    pcl::flipNormalTowardsViewpoint(cloud[i], 0.0f, 0.0f, 0.0f, o.normal_x, o.normal_y, o.normal_z);
+  }
+}
 
 /*!
   The axis direction's covariance of a cylinder (a point c on the axis, the unit axis a, the radius R) fitted to
@@ -150,13 +228,8 @@ std::optional<BoreAxis> fitBoreAxis(const Cloud &cloud, const std::vector<PixelC
     return std::nullopt;
   }
 
-  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
-  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
   pcl::PointCloud<pcl::Normal>::Ptr normals(new pcl::PointCloud<pcl::Normal>);
-  ne.setSearchMethod(tree);
-  ne.setInputCloud(bore);
-  ne.setKSearch(16);
-  ne.compute(*normals);
+  boreNormals(*bore, 16, *normals);
 
   // The bottom (and any face turned towards the camera) is no part of the bore's side: drop what faces along
   // the wall normal, so the cylinder sees mostly its own points.

@@ -7,10 +7,11 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <limits>
+
 #include <pcl/ModelCoefficients.h>
-#include <pcl/sample_consensus/method_types.h>
-#include <pcl/sample_consensus/model_types.h>
-#include <pcl/segmentation/sac_segmentation.h>
+#include <pcl/PointIndices.h>
+#include <pcl/sample_consensus/sac_model_plane.h>
 
 namespace p2pvs
 {
@@ -59,6 +60,71 @@ void setPlaneCovariance(WallPlane &plane, const Cloud &sample, const std::vector
   plane.covariance = std::max(1.0, residual / model) * Ainv * B * Ainv;
 }
 
+/*!
+  PCL's MSAC (pcl::MEstimatorSampleConsensus) on its plane model, step for step: the same samples from the model's
+  generator, the same models, the same penalty \f$ \sum_i \min(|d_i|, t) \f$ summed in the same order, the same
+  stopping rule. One shortcut: the penalty only grows as it is summed, so a model is dropped as soon as its partial
+  sum reaches the best penalty so far, which PCL would find only at its end. Returns the best model's inliers
+  (distance at most t) and coefficients; false when no model was found.
+*/
+bool planeMsac(pcl::SampleConsensusModelPlane<pcl::PointXYZ> &model, const Cloud &sample, double threshold,
+               int maxIterations, double probability, pcl::Indices &inliers, Eigen::VectorXf &best)
+{
+  int iterations = 0;
+  double bestPenalty = std::numeric_limits<double>::max();
+  double k = 1.0;
+  const double logProbability = std::log(1.0 - probability);
+  const std::size_t n = sample.size();
+  const double oneOverIndices = 1.0 / static_cast<double>(n);
+  pcl::Indices selection;
+  Eigen::VectorXf coefficients(model.getModelSize());
+  std::vector<double> distances(n), bestDistances;
+  bool found = false;
+  unsigned skipped = 0;
+  const unsigned maxSkip = static_cast<unsigned>(maxIterations) * 10;
+  while (iterations < k && skipped < maxSkip) {
+    model.getSamples(iterations, selection);
+    if (selection.empty())
+      break;
+    if (!model.computeModelCoefficients(selection, coefficients)) {
+      ++skipped;
+      continue;
+    }
+    double penalty = 0;
+    std::size_t i = 0;
+    for (; i < n && penalty < bestPenalty; ++i) {
+      const Eigen::Vector4f pt(sample[i].x, sample[i].y, sample[i].z, 1.0f);
+      distances[i] = std::abs(coefficients.dot(pt)); // PCL's getDistancesToModel
+      penalty += std::min(distances[i], threshold);
+    }
+    if (i == n && penalty < bestPenalty) {
+      bestPenalty = penalty;
+      best = coefficients;
+      found = true;
+      std::swap(bestDistances, distances);
+      distances.resize(n);
+      int count = 0;
+      for (const double d : bestDistances)
+        count += d <= threshold;
+      const double w = static_cast<double>(count) * oneOverIndices;
+      double outliers = 1.0 - std::pow(w, static_cast<double>(selection.size()));
+      outliers = std::max(std::numeric_limits<double>::epsilon(), outliers);
+      outliers = std::min(1.0 - std::numeric_limits<double>::epsilon(), outliers);
+      k = logProbability / std::log(outliers);
+    }
+    ++iterations;
+    if (iterations > maxIterations)
+      break;
+  }
+  if (!found)
+    return false;
+  inliers.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (bestDistances[i] <= threshold)
+      inliers.push_back(static_cast<int>(i));
+  return true;
+}
+
 } // namespace
 
 std::optional<WallPlane> fitWallPlane(const Cloud &cloud, const HoleDetectorParams &params, std::string &why)
@@ -84,17 +150,17 @@ std::optional<WallPlane> fitWallPlane(const Cloud &cloud, const HoleDetectorPara
   const double zFar = *far;
   const double threshold = params.planeSigmas * params.noise.sigma(zFar) + params.noise.quantisation;
 
-  pcl::SACSegmentation<pcl::PointXYZ> seg;
-  seg.setOptimizeCoefficients(true);
-  seg.setModelType(pcl::SACMODEL_PLANE);
-  seg.setMethodType(pcl::SAC_MSAC);
-  seg.setDistanceThreshold(threshold);
-  seg.setMaxIterations(params.planeMaxIterations);
-  seg.setProbability(0.999);
-  seg.setInputCloud(sample);
+  // What pcl::SACSegmentation does for a plane by MSAC with optimised coefficients: the model refined on the
+  // MSAC inliers, and the inliers selected again (distance below the threshold) on the refined model.
+  pcl::SampleConsensusModelPlane<pcl::PointXYZ> model(sample, false);
   pcl::PointIndices inliers;
   pcl::ModelCoefficients coefficients;
-  seg.segment(inliers, coefficients);
+  Eigen::VectorXf coarse(model.getModelSize()), refined(model.getModelSize());
+  if (planeMsac(model, *sample, threshold, params.planeMaxIterations, 0.999, inliers.indices, coarse)) {
+    model.optimizeModelCoefficients(inliers.indices, coarse, refined);
+    coefficients.values.assign(refined.data(), refined.data() + refined.size());
+    model.selectWithinDistance(refined, threshold, inliers.indices);
+  }
   const double fraction = static_cast<double>(inliers.indices.size()) / sample->size();
   if (coefficients.values.size() != 4 || fraction < params.planeMinInlierFraction) {
     why = "the best plane holds " + std::to_string(static_cast<int>(100 * fraction)) + "% of the points";
