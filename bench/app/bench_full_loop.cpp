@@ -2,7 +2,8 @@
 // The whole loop's real-time factor on the paper's experiment (config/paper_experiment_full.yaml: KR120, D435 at
 // 30 fps, PCL detector), split by stage: render (OSMesa + D435 model), detect, control (feature, vpServo, policy,
 // the loop's own work), dynamics (Simbody), video. Usage: bench_full_loop [CONFIG] [SECONDS] [--video]
-// Prints wall-clock seconds per stage and simulated seconds per wall-clock second, with and without video, and
+// Prints wall-clock seconds per stage and simulated seconds per wall-clock second, with and without video, the same
+// split in the process's CPU seconds (the figure to compare on a machine busy with other work), and
 // how many frames the detector's search window served (camera option search_window; 0 in the config turns it off)
 // and in how many the bore's cylinder was fitted (bore_check_every; 1 fits it at every frame).
 //
@@ -18,16 +19,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 
-#include <p2pvs/loop/D435HoleSensor.h>
-#include <p2pvs/loop/Rig.h>
-#include <p2pvs/config/ServoConfig.h>
-#include <p2pvs/loop/ServoLoop.h>
 #include "video/ServoVideo.h"
 #include "video/VideoRecorder.h"
+#include <p2pvs/config/ServoConfig.h>
+#include <p2pvs/loop/D435HoleSensor.h>
+#include <p2pvs/loop/Rig.h>
+#include <p2pvs/loop/ServoLoop.h>
 
 namespace
 {
@@ -39,6 +41,15 @@ double cpuNow()
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+//! The process's CPU seconds (all its threads): on a machine shared with other work, wall-clock stages grow with the
+//! load while these do not, so the CPU split is the one to compare between builds measured on a busy machine.
+double processCpu()
+{
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 //! Times the robot's steps: the dynamics stage.
 class TimedRobot : public p2pvs::Robot
 {
@@ -46,15 +57,18 @@ public:
   explicit TimedRobot(p2pvs::Robot &inner) : m_inner(inner) {}
   p2pvs::RobotStepReport step(const vpColVector &twist, double tau) override
   {
-    const double t0 = cpuNow();
+    const double t0 = cpuNow(), c0 = processCpu();
     p2pvs::RobotStepReport r = m_inner.step(twist, tau);
     seconds += cpuNow() - t0;
+    cpuSeconds += processCpu() - c0;
+    ++steps;
     return r;
   }
   vpHomogeneousMatrix wMt() const override { return m_inner.wMt(); }
   vpColVector measuredToolTwist() const override { return m_inner.measuredToolTwist(); }
   std::string name() const override { return m_inner.name(); }
-  double seconds = 0;
+  double seconds = 0, cpuSeconds = 0;
+  int steps = 0;
 
 private:
   p2pvs::Robot &m_inner;
@@ -68,24 +82,30 @@ public:
   p2pvs::HoleMeasurement measure(const vpHomogeneousMatrix &wMc, double t) override
   {
     const int before = m_inner.frames();
-    const double t0 = cpuNow();
+    const double t0 = cpuNow(), c0 = processCpu();
     p2pvs::HoleMeasurement m = m_inner.measure(wMc, t);
-    const double dt = cpuNow() - t0;
+    const double dt = cpuNow() - t0, dc = processCpu() - c0;
     if (m_inner.frames() != before) {
       const double detect = 1e-3 * m_inner.lastDetection().ms;
       detectSeconds += detect;
       renderSeconds += dt - detect;
+      // The detector clocks itself in wall-clock time only: the frame's CPU time is shared in that ratio.
+      const double share = dt > 0 ? std::clamp(detect / dt, 0.0, 1.0) : 0.0;
+      detectCpu += share * dc;
+      renderCpu += (1 - share) * dc;
       ++frames;
       const p2pvs::HoleDetection &d = m_inner.lastDetection();
       windowed += d.fromWindow;
       fallbacks += !d.window.empty() && !d.fromWindow;
     } else {
       holdSeconds += dt;
+      holdCpu += dc;
     }
     return m;
   }
   std::string name() const override { return m_inner.name(); }
   double renderSeconds = 0, detectSeconds = 0, holdSeconds = 0;
+  double renderCpu = 0, detectCpu = 0, holdCpu = 0; //!< the same, in the process's CPU seconds
   int frames = 0, windowed = 0, fallbacks = 0; // detections, those the window served, those it sent to the full frame
 
 private:
@@ -94,7 +114,8 @@ private:
 
 struct Stages {
   double total = 0, render = 0, detect = 0, dynamics = 0, video = 0, simulated = 0;
-  int frames = 0, windowed = 0, fallbacks = 0, boreFits = 0;
+  double cpuTotal = 0, cpuRender = 0, cpuDetect = 0, cpuDynamics = 0, cpuVideo = 0; //!< process CPU seconds
+  int frames = 0, windowed = 0, fallbacks = 0, boreFits = 0, steps = 0;
   p2pvs::VideoStats recorder; //!< the recorder's own split, with video
 };
 
@@ -116,21 +137,28 @@ Stages runOnce(p2pvs::RunSpec c, bool withVideo)
   }
   p2pvs::ServoLoop loop(c, timedRobot, timedSensor);
   Stages s;
-  const double t0 = cpuNow();
+  const double t0 = cpuNow(), c0 = processCpu();
   loop.run([&](const p2pvs::CycleRecord &r) {
     if (video) {
-      const double v0 = cpuNow();
+      const double v0 = cpuNow(), w0 = processCpu();
       video->observe(r, &d435->lastCapture().depth, &d435->camera());
       s.video += cpuNow() - v0;
+      s.cpuVideo += processCpu() - w0;
     }
   });
   if (video) {
-    const double v0 = cpuNow();
+    const double v0 = cpuNow(), w0 = processCpu();
     s.recorder = video->finish();
     s.video += cpuNow() - v0;
+    s.cpuVideo += processCpu() - w0;
     std::filesystem::remove(videoPath);
   }
   s.total = cpuNow() - t0;
+  s.cpuTotal = processCpu() - c0;
+  s.cpuRender = timedSensor.renderCpu;
+  s.cpuDetect = timedSensor.detectCpu;
+  s.cpuDynamics = timedRobot.cpuSeconds;
+  s.steps = timedRobot.steps;
   s.render = timedSensor.renderSeconds;
   s.detect = timedSensor.detectSeconds;
   s.dynamics = timedRobot.seconds;
@@ -156,6 +184,15 @@ void print(const char *what, const Stages &s)
             << " frames; search window: " << s.windowed << " found in it, " << s.fallbacks
             << " sent to the full frame; bore's cylinder fitted in " << s.boreFits
             << " (camera option bore_check_every)\n";
+  const double cpuControl = s.cpuTotal - s.cpuRender - s.cpuDetect - s.cpuDynamics - s.cpuVideo;
+  std::cout << std::setprecision(3) << "  CPU time (process, all threads): " << s.cpuTotal
+            << " s = " << std::setprecision(2) << s.simulated / s.cpuTotal << "x real time per CPU second ("
+            << std::setprecision(0) << 100 * s.cpuTotal / s.total << "% of the wall-clock time)\n"
+            << std::setprecision(3) << "    render " << s.cpuRender << " s, detect " << s.cpuDetect << " s, dynamics "
+            << s.cpuDynamics << " s, control and loop " << cpuControl << " s, video " << s.cpuVideo
+            << " s; per frame: render " << 1000 * s.cpuRender / std::max(1, s.frames) << " ms, detect "
+            << 1000 * s.cpuDetect / std::max(1, s.frames) << " ms; per control cycle: dynamics "
+            << 1000 * s.cpuDynamics / std::max(1, s.steps) << " ms over " << s.steps << " cycles\n";
   if (s.recorder.frames > 0) {
     // The encoder's thread shares the core under taskset -c 0: its time then shows in every stage, not in "video".
     const p2pvs::VideoStats &v = s.recorder;

@@ -59,11 +59,14 @@ public:
       if (weightedEuclid > threshold)
         continue;
       const float k = (pt.dot(lineDir) - ptDotDir) * dirDotDir;
-      const Eigen::Vector4f radial = (pt - (linePt + k * lineDir)).normalized();
+      const Eigen::Vector4f toPoint = pt - (linePt + k * lineDir);
       const pcl::Normal &nq = (*normals_)[index];
       const Eigen::Vector4f n(nq.normal[0], nq.normal[1], nq.normal[2], 0.0f);
-      if (std::abs(static_cast<double>(n.normalized().dot(radial.normalized()))) < cosFloor)
+      // |cos| < cosFloor, squared, on the vectors as they are: no square root for the points it rules out.
+      const double nr = n.dot(toPoint);
+      if (cosFloor > 0 && nr * nr < cosFloor * cosFloor * n.squaredNorm() * toPoint.squaredNorm())
         continue;
+      const Eigen::Vector4f radial = toPoint.normalized();
       double angle = std::abs(pcl::getAngle3D(n, radial));
       angle = std::min(angle, M_PI - angle);
       if (std::abs(w * angle + weightedEuclid) < threshold)

@@ -63,8 +63,10 @@ void setPlaneCovariance(WallPlane &plane, const Cloud &sample, const std::vector
 /*!
   PCL's MSAC (pcl::MEstimatorSampleConsensus) on its plane model, step for step: the same samples from the model's
   generator, the same models, the same penalty \f$ \sum_i \min(|d_i|, t) \f$ summed in the same order, the same
-  stopping rule. One shortcut: the penalty only grows as it is summed, so a model is dropped as soon as its partial
-  sum reaches the best penalty so far, which PCL would find only at its end. Returns the best model's inliers
+  stopping rule. Two shortcuts: the penalty is summed on four lanes at once (PCL sums it point by point; the two
+  differ by double-precision rounding only, which decides between two models only when their penalties agree to
+  some 1e-15), and as it only grows, a model is dropped as soon as its partial sum reaches the
+  best penalty so far. Returns the best model's inliers
   (distance at most t) and coefficients; false when no model was found.
 */
 bool planeMsac(pcl::SampleConsensusModelPlane<pcl::PointXYZ> &model, const Cloud &sample, double threshold,
@@ -78,10 +80,17 @@ bool planeMsac(pcl::SampleConsensusModelPlane<pcl::PointXYZ> &model, const Cloud
   const double oneOverIndices = 1.0 / static_cast<double>(n);
   pcl::Indices selection;
   Eigen::VectorXf coefficients(model.getModelSize());
-  std::vector<double> distances(n), bestDistances;
+  // The points by coordinate, for a loop the compiler vectorises.
+  std::vector<float> xs(n), ys(n), zs(n), distances(n), bestDistances(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    xs[i] = sample[i].x;
+    ys[i] = sample[i].y;
+    zs[i] = sample[i].z;
+  }
   bool found = false;
   unsigned skipped = 0;
   const unsigned maxSkip = static_cast<unsigned>(maxIterations) * 10;
+  constexpr std::size_t kBlock = 256; // points summed between two looks at the cutoff
   while (iterations < k && skipped < maxSkip) {
     model.getSamples(iterations, selection);
     if (selection.empty())
@@ -90,21 +99,30 @@ bool planeMsac(pcl::SampleConsensusModelPlane<pcl::PointXYZ> &model, const Cloud
       ++skipped;
       continue;
     }
+    const float c0 = coefficients[0], c1 = coefficients[1], c2 = coefficients[2], c3 = coefficients[3];
     double penalty = 0;
     std::size_t i = 0;
-    for (; i < n && penalty < bestPenalty; ++i) {
-      const Eigen::Vector4f pt(sample[i].x, sample[i].y, sample[i].z, 1.0f);
-      distances[i] = std::abs(coefficients.dot(pt)); // PCL's getDistancesToModel
-      penalty += std::min(distances[i], threshold);
+    while (i < n && penalty < bestPenalty) {
+      const std::size_t end = std::min(n, i + kBlock);
+      for (std::size_t j = i; j < end; ++j) // PCL's Eigen::Vector4f dot product sums (x0 + x2) + (x1 + x3)
+        distances[j] = std::abs((c0 * xs[j] + c2 * zs[j]) + (c1 * ys[j] + c3));
+      double lane[4] = {0, 0, 0, 0}; // four sums in flight instead of one chain of dependent additions
+      std::size_t j = i;
+      for (; j + 4 <= end; j += 4)
+        for (int l = 0; l < 4; ++l)
+          lane[l] += std::min(static_cast<double>(distances[j + l]), threshold);
+      for (; j < end; ++j)
+        lane[0] += std::min(static_cast<double>(distances[j]), threshold);
+      penalty += (lane[0] + lane[1]) + (lane[2] + lane[3]);
+      i = end;
     }
     if (i == n && penalty < bestPenalty) {
       bestPenalty = penalty;
       best = coefficients;
       found = true;
       std::swap(bestDistances, distances);
-      distances.resize(n);
       int count = 0;
-      for (const double d : bestDistances)
+      for (const float d : bestDistances)
         count += d <= threshold;
       const double w = static_cast<double>(count) * oneOverIndices;
       double outliers = 1.0 - std::pow(w, static_cast<double>(selection.size()));
