@@ -4,12 +4,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include <limits>
+#include <numeric>
+#include <utility>
+#include <vector>
+
 #include <pcl/ModelCoefficients.h>
+#include <pcl/PointIndices.h>
+#include <pcl/common/common.h>
 #include <pcl/features/normal_3d.h>
-#include <pcl/sample_consensus/method_types.h>
-#include <pcl/sample_consensus/model_types.h>
-#include <pcl/search/kdtree.h>
-#include <pcl/segmentation/sac_segmentation.h>
+#include <pcl/sample_consensus/ransac.h>
+#include <pcl/sample_consensus/sac_model_cylinder.h>
 
 #include "DepthCloud.h"
 
@@ -18,6 +23,132 @@ namespace p2pvs
 
 namespace
 {
+
+/*!
+  PCL's cylinder model with the same inlier count, found faster. A point is an inlier when
+  \f[ w\,\theta_i + (1 - w)\,\big|\,d(p_i, \text{axis}) - R\,\big| < t, \f]
+  theta_i the angle between its normal and the radial direction (folded to [0, pi/2]), w the normal's weight. PCL
+  computes theta_i with an arc cosine for every point that passes the distance term; but w theta_i < t already
+  needs |cos theta_i| > cos(t / w), a few degrees, which most points of a wrong model miss. Those are dropped on
+  the cosine alone, with a margin far above single-precision rounding; the others go through PCL's own
+  arithmetic, so the count, and with it every RANSAC decision, is PCL's.
+*/
+class CountingCylinder : public pcl::SampleConsensusModelCylinder<pcl::PointXYZ, pcl::Normal>
+{
+public:
+  using Base = pcl::SampleConsensusModelCylinder<pcl::PointXYZ, pcl::Normal>;
+  explicit CountingCylinder(const Cloud::ConstPtr &cloud) : Base(cloud, false) {}
+
+  std::size_t countWithinDistance(const Eigen::VectorXf &model, const double threshold) const override
+  {
+    if (!isModelValid(model))
+      return 0;
+    const double w = normal_distance_weight_;
+    const double maxAngle = w > 0 ? threshold / w : std::numeric_limits<double>::infinity();
+    const double cosFloor = maxAngle < 0.5 * M_PI ? std::cos(maxAngle) - 1e-5 : -1.0;
+    const Eigen::Vector4f linePt(model[0], model[1], model[2], 0), lineDir(model[3], model[4], model[5], 0);
+    const float ptDotDir = linePt.dot(lineDir);
+    const float dirDotDir = 1.0f / lineDir.dot(lineDir);
+    std::size_t count = 0;
+    for (const int index : *indices_) {
+      const pcl::PointXYZ &q = (*input_)[index];
+      const Eigen::Vector4f pt(q.x, q.y, q.z, 0.0f);
+      // PCL's pointToLineDistance, with the line's vectors built once.
+      const float toAxis = std::sqrt((lineDir.cross3(linePt - pt)).squaredNorm() / lineDir.squaredNorm());
+      const double weightedEuclid = (1.0 - w) * std::abs(toAxis - model[6]);
+      if (weightedEuclid > threshold)
+        continue;
+      const float k = (pt.dot(lineDir) - ptDotDir) * dirDotDir;
+      const Eigen::Vector4f toPoint = pt - (linePt + k * lineDir);
+      const pcl::Normal &nq = (*normals_)[index];
+      const Eigen::Vector4f n(nq.normal[0], nq.normal[1], nq.normal[2], 0.0f);
+      // |cos| < cosFloor, squared, on the vectors as they are: no square root for the points it rules out.
+      const double nr = n.dot(toPoint);
+      if (cosFloor > 0 && nr * nr < cosFloor * cosFloor * n.squaredNorm() * toPoint.squaredNorm())
+        continue;
+      const Eigen::Vector4f radial = toPoint.normalized();
+      double angle = std::abs(pcl::getAngle3D(n, radial));
+      angle = std::min(angle, M_PI - angle);
+      if (std::abs(w * angle + weightedEuclid) < threshold)
+        ++count;
+    }
+    return count;
+  }
+};
+
+/*!
+  What pcl::NormalEstimation with a k-d tree and k neighbours computes (PCL's own plane fit on the same neighbours,
+  in the same order, turned towards the camera), with the neighbours found by a sweep along the cloud's widest
+  axis: the few hundred points of a bore do not pay for building a tree. The neighbours are the k nearest by
+  FLANN's single-precision squared distance, nearest first; only exact ties could be ordered otherwise.
+*/
+void boreNormals(const Cloud &cloud, int k, pcl::PointCloud<pcl::Normal> &out)
+{
+  const int n = static_cast<int>(cloud.size());
+  out.resize(cloud.size());
+  out.is_dense = true;
+  if (n == 0)
+    return;
+  k = std::min(k, n);
+  Eigen::Vector3f lo = cloud[0].getVector3fMap(), hi = lo;
+  for (const pcl::PointXYZ &p : cloud) {
+    lo = lo.cwiseMin(p.getVector3fMap());
+    hi = hi.cwiseMax(p.getVector3fMap());
+  }
+  int axis = 0;
+  (hi - lo).maxCoeff(&axis);
+  std::vector<int> order(cloud.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return cloud[a].data[axis] < cloud[b].data[axis]; });
+  std::vector<int> rank(cloud.size());
+  for (int r = 0; r < n; ++r)
+    rank[order[r]] = r;
+
+  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> plane; // only for its per-point fit
+  std::vector<std::pair<float, int>> best;
+  best.reserve(static_cast<std::size_t>(k) + 1);
+  pcl::Indices neighbours(static_cast<std::size_t>(k));
+  const auto distance2 = [&](int a, int b) {
+    float d = 0, e;
+    for (int c = 0; c < 3; ++c) {
+      e = cloud[a].data[c] - cloud[b].data[c];
+      d += e * e;
+    }
+    return d;
+  };
+  for (int i = 0; i < n; ++i) {
+    best.clear();
+    const auto offer = [&](int j) {
+      const float d = distance2(i, j);
+      if (static_cast<int>(best.size()) == k && !(d < best.back().first))
+        return;
+      const std::pair<float, int> e{d, j};
+      best.insert(std::upper_bound(best.begin(), best.end(), e), e);
+      if (static_cast<int>(best.size()) > k)
+        best.pop_back();
+    };
+    const float x = cloud[i].data[axis];
+    // Outwards from the point in both directions, until the gap along the axis alone exceeds the k-th distance.
+    for (int lower = rank[i], upper = rank[i] + 1; lower >= 0 || upper < n;) {
+      const float gl = lower >= 0 ? x - cloud[order[lower]].data[axis] : std::numeric_limits<float>::infinity();
+      const float gu = upper < n ? cloud[order[upper]].data[axis] - x : std::numeric_limits<float>::infinity();
+      const bool takeLower = gl <= gu;
+      const float gap = takeLower ? gl : gu;
+      if (static_cast<int>(best.size()) == k && gap * gap > best.back().first)
+        break;
+      offer(takeLower ? order[lower--] : order[upper++]);
+    }
+    for (int r = 0; r < k; ++r)
+      neighbours[r] = best[r].second;
+    pcl::Normal &o = out[i];
+    if (!plane.computePointNormal(cloud, neighbours, o.normal_x, o.normal_y, o.normal_z, o.curvature)) {
+      o.normal_x = o.normal_y = o.normal_z = o.curvature = std::numeric_limits<float>::quiet_NaN();
+      out.is_dense = false;
+      continue;
+    }
+    pcl::flipNormalTowardsViewpoint(cloud[i], 0.0f, 0.0f, 0.0f, o.normal_x, o.normal_y, o.normal_z);
+  }
+}
 
 /*!
   The axis direction's covariance of a cylinder (a point c on the axis, the unit axis a, the radius R) fitted to
@@ -100,13 +231,8 @@ std::optional<BoreAxis> fitBoreAxis(const Cloud &cloud, const std::vector<PixelC
     return std::nullopt;
   }
 
-  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
-  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
   pcl::PointCloud<pcl::Normal>::Ptr normals(new pcl::PointCloud<pcl::Normal>);
-  ne.setSearchMethod(tree);
-  ne.setInputCloud(bore);
-  ne.setKSearch(16);
-  ne.compute(*normals);
+  boreNormals(*bore, 16, *normals);
 
   // The bottom (and any face turned towards the camera) is no part of the bore's side: drop what faces along
   // the wall normal, so the cylinder sees mostly its own points.
@@ -126,24 +252,30 @@ std::optional<BoreAxis> fitBoreAxis(const Cloud &cloud, const std::vector<PixelC
 
   const double zHole = mouth.centre.z();
   const double rExpected = 0.5 * params.expectedDiameter;
-  pcl::SACSegmentationFromNormals<pcl::PointXYZ, pcl::Normal> seg;
-  seg.setOptimizeCoefficients(true);
-  seg.setModelType(pcl::SACMODEL_CYLINDER);
+  // What pcl::SACSegmentationFromNormals does for a cylinder (RANSAC, the model refined on its inliers, which are
+  // then selected again), on a model that counts inliers faster.
+  const auto model = std::make_shared<CountingCylinder>(side);
+  model->setInputNormals(sideNormals);
+  model->setRadiusLimits(rExpected * (1 - params.diameterTolerance), rExpected * (1 + params.diameterTolerance));
+  model->setNormalDistanceWeight(0.1);
+  model->setAxis(plane.n.cast<float>());
+  model->setEpsAngle(params.boreMaxTiltDeg * M_PI / 180.0);
+  const double threshold = params.boreSigmas * params.noise.sigma(zHole) + params.noise.quantisation;
   // RANSAC, not MSAC: PCL 1.13's MSAC keeps a first sample whose model breaks the radius (or axis) limits as
   // its best, with a zero penalty, and then finds nothing.
-  seg.setMethodType(pcl::SAC_RANSAC);
-  seg.setNormalDistanceWeight(0.1);
-  seg.setDistanceThreshold(params.boreSigmas * params.noise.sigma(zHole) + params.noise.quantisation);
-  seg.setRadiusLimits(rExpected * (1 - params.diameterTolerance), rExpected * (1 + params.diameterTolerance));
-  seg.setAxis(plane.n.cast<float>());
-  seg.setEpsAngle(params.boreMaxTiltDeg * M_PI / 180.0);
-  seg.setMaxIterations(200);
-  seg.setProbability(0.99);
-  seg.setInputCloud(side);
-  seg.setInputNormals(sideNormals);
+  pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, threshold);
+  ransac.setMaxIterations(200);
+  ransac.setProbability(0.99);
   pcl::PointIndices inliers;
   pcl::ModelCoefficients coefficients;
-  seg.segment(inliers, coefficients);
+  if (ransac.computeModel(0)) {
+    ransac.getInliers(inliers.indices);
+    Eigen::VectorXf coarse(model->getModelSize()), refined(model->getModelSize());
+    ransac.getModelCoefficients(coarse);
+    model->optimizeModelCoefficients(inliers.indices, coarse, refined);
+    coefficients.values.assign(refined.data(), refined.data() + refined.size());
+    model->selectWithinDistance(refined, threshold, inliers.indices);
+  }
   if (coefficients.values.size() != 7) {
     why = "no cylinder through the bore";
     return std::nullopt;

@@ -7,10 +7,11 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <limits>
+
 #include <pcl/ModelCoefficients.h>
-#include <pcl/sample_consensus/method_types.h>
-#include <pcl/sample_consensus/model_types.h>
-#include <pcl/segmentation/sac_segmentation.h>
+#include <pcl/PointIndices.h>
+#include <pcl/sample_consensus/sac_model_plane.h>
 
 namespace p2pvs
 {
@@ -59,6 +60,89 @@ void setPlaneCovariance(WallPlane &plane, const Cloud &sample, const std::vector
   plane.covariance = std::max(1.0, residual / model) * Ainv * B * Ainv;
 }
 
+/*!
+  PCL's MSAC (pcl::MEstimatorSampleConsensus) on its plane model, step for step: the same samples from the model's
+  generator, the same models, the same penalty \f$ \sum_i \min(|d_i|, t) \f$ summed in the same order, the same
+  stopping rule. Two shortcuts: the penalty is summed on four lanes at once (PCL sums it point by point; the two
+  differ by double-precision rounding only, which decides between two models only when their penalties agree to
+  some 1e-15), and as it only grows, a model is dropped as soon as its partial sum reaches the
+  best penalty so far. Returns the best model's inliers
+  (distance at most t) and coefficients; false when no model was found.
+*/
+bool planeMsac(pcl::SampleConsensusModelPlane<pcl::PointXYZ> &model, const Cloud &sample, double threshold,
+               int maxIterations, double probability, pcl::Indices &inliers, Eigen::VectorXf &best)
+{
+  int iterations = 0;
+  double bestPenalty = std::numeric_limits<double>::max();
+  double k = 1.0;
+  const double logProbability = std::log(1.0 - probability);
+  const std::size_t n = sample.size();
+  const double oneOverIndices = 1.0 / static_cast<double>(n);
+  pcl::Indices selection;
+  Eigen::VectorXf coefficients(model.getModelSize());
+  // The points by coordinate, for a loop the compiler vectorises.
+  std::vector<float> xs(n), ys(n), zs(n), distances(n), bestDistances(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    xs[i] = sample[i].x;
+    ys[i] = sample[i].y;
+    zs[i] = sample[i].z;
+  }
+  bool found = false;
+  unsigned skipped = 0;
+  const unsigned maxSkip = static_cast<unsigned>(maxIterations) * 10;
+  constexpr std::size_t kBlock = 256; // points summed between two looks at the cutoff
+  while (iterations < k && skipped < maxSkip) {
+    model.getSamples(iterations, selection);
+    if (selection.empty())
+      break;
+    if (!model.computeModelCoefficients(selection, coefficients)) {
+      ++skipped;
+      continue;
+    }
+    const float c0 = coefficients[0], c1 = coefficients[1], c2 = coefficients[2], c3 = coefficients[3];
+    double penalty = 0;
+    std::size_t i = 0;
+    while (i < n && penalty < bestPenalty) {
+      const std::size_t end = std::min(n, i + kBlock);
+      for (std::size_t j = i; j < end; ++j) // PCL's Eigen::Vector4f dot product sums (x0 + x2) + (x1 + x3)
+        distances[j] = std::abs((c0 * xs[j] + c2 * zs[j]) + (c1 * ys[j] + c3));
+      double lane[4] = {0, 0, 0, 0}; // four sums in flight instead of one chain of dependent additions
+      std::size_t j = i;
+      for (; j + 4 <= end; j += 4)
+        for (int l = 0; l < 4; ++l)
+          lane[l] += std::min(static_cast<double>(distances[j + l]), threshold);
+      for (; j < end; ++j)
+        lane[0] += std::min(static_cast<double>(distances[j]), threshold);
+      penalty += (lane[0] + lane[1]) + (lane[2] + lane[3]);
+      i = end;
+    }
+    if (i == n && penalty < bestPenalty) {
+      bestPenalty = penalty;
+      best = coefficients;
+      found = true;
+      std::swap(bestDistances, distances);
+      int count = 0;
+      for (const float d : bestDistances)
+        count += d <= threshold;
+      const double w = static_cast<double>(count) * oneOverIndices;
+      double outliers = 1.0 - std::pow(w, static_cast<double>(selection.size()));
+      outliers = std::max(std::numeric_limits<double>::epsilon(), outliers);
+      outliers = std::min(1.0 - std::numeric_limits<double>::epsilon(), outliers);
+      k = logProbability / std::log(outliers);
+    }
+    ++iterations;
+    if (iterations > maxIterations)
+      break;
+  }
+  if (!found)
+    return false;
+  inliers.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (bestDistances[i] <= threshold)
+      inliers.push_back(static_cast<int>(i));
+  return true;
+}
+
 } // namespace
 
 std::optional<WallPlane> fitWallPlane(const Cloud &cloud, const HoleDetectorParams &params, std::string &why)
@@ -84,17 +168,17 @@ std::optional<WallPlane> fitWallPlane(const Cloud &cloud, const HoleDetectorPara
   const double zFar = *far;
   const double threshold = params.planeSigmas * params.noise.sigma(zFar) + params.noise.quantisation;
 
-  pcl::SACSegmentation<pcl::PointXYZ> seg;
-  seg.setOptimizeCoefficients(true);
-  seg.setModelType(pcl::SACMODEL_PLANE);
-  seg.setMethodType(pcl::SAC_MSAC);
-  seg.setDistanceThreshold(threshold);
-  seg.setMaxIterations(params.planeMaxIterations);
-  seg.setProbability(0.999);
-  seg.setInputCloud(sample);
+  // What pcl::SACSegmentation does for a plane by MSAC with optimised coefficients: the model refined on the
+  // MSAC inliers, and the inliers selected again (distance below the threshold) on the refined model.
+  pcl::SampleConsensusModelPlane<pcl::PointXYZ> model(sample, false);
   pcl::PointIndices inliers;
   pcl::ModelCoefficients coefficients;
-  seg.segment(inliers, coefficients);
+  Eigen::VectorXf coarse(model.getModelSize()), refined(model.getModelSize());
+  if (planeMsac(model, *sample, threshold, params.planeMaxIterations, 0.999, inliers.indices, coarse)) {
+    model.optimizeModelCoefficients(inliers.indices, coarse, refined);
+    coefficients.values.assign(refined.data(), refined.data() + refined.size());
+    model.selectWithinDistance(refined, threshold, inliers.indices);
+  }
   const double fraction = static_cast<double>(inliers.indices.size()) / sample->size();
   if (coefficients.values.size() != 4 || fraction < params.planeMinInlierFraction) {
     why = "the best plane holds " + std::to_string(static_cast<int>(100 * fraction)) + "% of the points";
