@@ -153,6 +153,7 @@ nlohmann::json summarizeCampaign(const std::vector<CampaignRow> &rows, const Run
   j["replay"] = "p2pvs campaign CONFIG --replay INDEX --out DIR";
   j["tolerance"] = servo.tolerance;
   j["seed"] = campaign.seed;
+  j["region"] = toString(campaign.region);
   addRunSettings(j, servo);
   j["duration"] = servo.duration;
   return j;

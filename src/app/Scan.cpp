@@ -9,7 +9,6 @@
 #include <stdexcept>
 
 #include <visp3/core/vpMath.h>
-#include <visp3/core/vpMeterPixelConversion.h>
 
 #include <p2pvs/sim/Kr120Ik.h>
 #include <p2pvs/sim/Kr120Model.h>
@@ -31,22 +30,6 @@ std::vector<Viewpoint> scanGrid(const ScanConfig &c)
         for (double phi : c.phi.values())
           grid.push_back({d, l, theta, phi});
   return grid;
-}
-
-bool mouthInView(const vpHomogeneousMatrix &cMh, double diameter, const CameraModel &camera)
-{
-  for (int k = 0; k < 32; ++k) {
-    const double a = 2 * M_PI * k / 32;
-    const vpColVector hP = {0.5 * diameter * std::cos(a), 0.5 * diameter * std::sin(a), 0.0};
-    const vpColVector cP = cMh.getRotationMatrix() * hP + vpColVector(cMh.getTranslationVector());
-    if (cP[2] <= 0)
-      return false;
-    double u = 0, v = 0;
-    vpMeterPixelConversion::convertPoint(camera.intrinsics, cP[0] / cP[2], cP[1] / cP[2], u, v);
-    if (u < 0 || v < 0 || u > camera.width - 1 || v > camera.height - 1)
-      return false;
-  }
-  return true;
 }
 
 std::vector<ScanRow> runScan(const ScanConfig &c, const std::function<void(int, int)> &progress)

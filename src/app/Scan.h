@@ -8,6 +8,7 @@
 #include <optional>
 
 #include <p2pvs/config/ScanConfig.h>
+#include <p2pvs/loop/StartVisibility.h> // mouthInView: the test the campaigns use too
 #include <p2pvs/loop/Viewpoint.h>
 
 namespace p2pvs
@@ -31,8 +32,5 @@ std::vector<Viewpoint> scanGrid(const ScanConfig &c);
 //! Runs every viewpoint (each worker thread has its own renderer and detector); progress(done, total).
 std::vector<ScanRow> runScan(const ScanConfig &c, const std::function<void(int, int)> &progress = {});
 void writeScanCsv(const std::string &path, const std::vector<ScanRow> &rows);
-
-//! True when the hole's mouth circle, seen from cMh, lies wholly inside the camera's image.
-bool mouthInView(const vpHomogeneousMatrix &cMh, double diameter, const CameraModel &camera);
 
 } // namespace p2pvs

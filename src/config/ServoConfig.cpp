@@ -115,7 +115,8 @@ CameraSpec readCamera(const ConfigNode &root, unsigned int seed)
   return d;
 }
 
-CampaignSpec readCampaign(const ConfigNode &root)
+//! The `campaign` section; its region's visibility is that of the run's camera and hole.
+CampaignSpec readCampaign(const ConfigNode &root, const RunSpec &run)
 {
   const ConfigNode n = root.childOrEmpty("campaign");
   CampaignSpec c;
@@ -128,6 +129,11 @@ CampaignSpec readCampaign(const ConfigNode &root)
   c.theta = readInterval(n, "theta", c.theta, IntervalUnit::degrees);
   c.phi = readInterval(n, "phi", c.phi, IntervalUnit::degrees);
   c.threads = n.getInt("threads", c.threads, Bounds::nonNegative());
+  // The full chain cannot servo on a hole it does not see: its campaigns draw visible starts unless told otherwise.
+  const bool d435 = d435Of(run) != nullptr;
+  const std::string region = n.getString("region", d435 ? "visible" : "grid", {"grid", "visible"});
+  c.region = region == "visible" ? CampaignRegion::Visible : CampaignRegion::Grid;
+  c.visibility = startVisibilityFor(run);
   n.finish();
   return c;
 }
@@ -174,7 +180,7 @@ ServoConfigFile loadServoConfig(const ConfigNode &root)
   c.camera = readCamera(root, c.seed);
   c.measurement = readMeasurement(root.childOrEmpty("measurement"), c.camera);
   c.scene = loadScene(root.childOrEmpty("scene"), c.wMh);
-  f.campaign = readCampaign(root);
+  f.campaign = readCampaign(root, c);
   root.finish();
   return f;
 }

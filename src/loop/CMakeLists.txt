@@ -13,6 +13,7 @@ add_library(p2pvs_loop STATIC
   Rig.cpp
   RunSpec.cpp
   ServoLoop.cpp
+  StartVisibility.cpp
   Statistics.cpp
   SummaryAccumulator.cpp
   Viewpoint.cpp

@@ -26,15 +26,26 @@ double uniform(std::mt19937 &rng, const std::array<double, 2> &r)
 
 } // namespace
 
+const char *toString(CampaignRegion region)
+{
+  return region == CampaignRegion::Visible ? "visible" : "grid";
+}
+
 Viewpoint drawStart(const CampaignSpec &c, int index)
 {
   std::mt19937 rng(c.seed + static_cast<unsigned int>(index));
-  Viewpoint v;
-  v.d = uniform(rng, c.d);
-  v.l = uniform(rng, c.l);
-  v.theta = uniform(rng, c.theta);
-  v.phi = uniform(rng, c.phi);
-  return v;
+  constexpr int kMaxDraws = 10000;
+  for (int draw = 0; draw < kMaxDraws; ++draw) {
+    Viewpoint v;
+    v.d = uniform(rng, c.d);
+    v.l = uniform(rng, c.l);
+    v.theta = uniform(rng, c.theta);
+    v.phi = uniform(rng, c.phi);
+    if (c.region == CampaignRegion::Grid || startVisible(holePoseFromViewpoint(v), c.visibility).visible)
+      return v;
+  }
+  throw std::runtime_error("the campaign's region holds no start the camera sees (" + std::to_string(kMaxDraws) +
+                           " draws)");
 }
 
 namespace
@@ -98,7 +109,11 @@ std::vector<CampaignRow> runCampaignRange(const RunSpec &servo, const CampaignSp
         // One run that cannot be set up (e.g. a start with no IK solution) is a failed row, not a dead campaign.
         rows[k].index = first + k;
         rows[k].seed = campaign.seed + static_cast<unsigned int>(first + k);
-        rows[k].start = drawStart(campaign, first + k);
+        try {
+          rows[k].start = drawStart(campaign, first + k);
+        } catch (const std::exception &) {
+          rows[k].start = Viewpoint{}; // no start could be drawn: the status says why
+        }
         rows[k].status = std::string("error: ") + e.what();
       }
     };

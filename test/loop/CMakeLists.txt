@@ -14,3 +14,4 @@ p2pvs_add_test(test_loop_campaign_threads SOURCES test_campaign_threads.cpp LIBS
 p2pvs_add_test(test_hole_pose_filter SOURCES test_chi_square.cpp test_hole_pose_filter.cpp LIBS p2pvs_loop TIMEOUT 120
                LABELS fast)
 p2pvs_add_test(test_measurement_filter SOURCES test_measurement_filter.cpp LIBS p2pvs_config LABELS fast)
+p2pvs_add_test(test_start_visibility SOURCES test_start_visibility.cpp LIBS p2pvs_config TIMEOUT 300)

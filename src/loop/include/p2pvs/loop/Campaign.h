@@ -9,10 +9,20 @@
 
 #include <p2pvs/loop/RunSpec.h>
 #include <p2pvs/loop/ServoLoop.h>
+#include <p2pvs/loop/StartVisibility.h>
 #include <p2pvs/loop/Viewpoint.h>
 
 namespace p2pvs
 {
+
+//! Where a campaign's starts are drawn from.
+enum class CampaignRegion {
+  Grid,    //!< uniformly over the box of d, l, theta, phi (the scan's grid)
+  Visible, //!< the same box, but only the starts StartVisibility says the camera sees (drawn again until one is)
+};
+
+//! "grid" or "visible".
+const char *toString(CampaignRegion region);
 
 //! How a campaign's random starts are drawn (the `campaign` section of a servo config). Angles in radians inside.
 struct CampaignSpec {
@@ -23,6 +33,8 @@ struct CampaignSpec {
   std::array<double, 2> theta = {-0.17453292519943295, 0.17453292519943295}; //!< about the camera's y
   std::array<double, 2> phi = {-0.17453292519943295, 0.17453292519943295};   //!< about the camera's x
   int threads = 0;                                                           //!< 0: every core
+  CampaignRegion region = CampaignRegion::Grid; //!< the whole box, or its visible starts only
+  StartVisibility visibility;                   //!< what "visible" means, for CampaignRegion::Visible
 };
 
 //! One row of runs.csv.
@@ -41,7 +53,11 @@ struct CampaignRow {
   int limitViolations = 0;          //!< cycles whose command was over a speed (or acceleration) cap
 };
 
-//! The start of run `index`: drawn from its own seed only.
+/*!
+  The start of run `index`: drawn from its own seed only. In the visible region the draws from that seed go on
+  until one is visible (a run's start still depends on its index alone, whatever the shard); a region with no
+  visible start in 10000 draws is an error (std::runtime_error).
+*/
 Viewpoint drawStart(const CampaignSpec &campaign, int index);
 
 /*!
