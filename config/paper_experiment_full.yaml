@@ -51,9 +51,9 @@ camera:              # the Intel RealSense D435 on the flange, rendered with OSM
   edge_smearing: false # foreground fattening across depth edges
 
 measurement:           # how the hole's measurements are used (camera frames are held between frames)
-  filter: none         # none (the default): the last frame, checked by the jumps below; fused (d435 only, opt-in
-                       # while it matures): each frame's detection fused with its covariance into one estimate of
-                       # the hole in the world (README, "Fusing the hole's measurements")
+  filter: fused        # fused (the default with the d435 camera): each frame's detection fused with its covariance
+                       # into one estimate of the hole in the world (README, "Fusing the hole's measurements");
+                       # none (the default with the ideal camera): the last frame, checked by the jumps below
   gate_probability: 0.999   # fused: a detection beyond this chi-square quantile of its Mahalanobis distance is gated out
   consistency_window: 4     # fused: that many gated-out detections in a row that agree restart the estimate from them
   position_noise: 0.00002   # fused: m/sqrt(s), the mouth's random walk (how fast the estimate may drift, and forgets)

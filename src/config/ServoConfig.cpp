@@ -59,8 +59,8 @@ MeasurementSettings readMeasurement(const ConfigNode &meas, const CameraSpec &ca
   if (m.timeout < m.stopTime)
     meas.fail("timeout", "a timeout no shorter than stop_time (" + std::to_string(m.stopTime) + " s)");
   const bool withCovariance = std::holds_alternative<D435CameraSpec>(camera);
-  // Opt-in while it matures: on the paper's run it still gates out a few clean frames (README).
-  const std::string filter = meas.getString("filter", "none", {"none", "fused"});
+  // Fused by default where detections carry a covariance (README, "Fusing the hole's measurements").
+  const std::string filter = meas.getString("filter", withCovariance ? "fused" : "none", {"none", "fused"});
   m.filter = filter == "fused" ? MeasurementFilter::Fused : MeasurementFilter::None;
   if (m.filter == MeasurementFilter::Fused && !withCovariance)
     meas.fail("filter", std::string("none with the ") + cameraName(camera) +

@@ -35,6 +35,15 @@ D435HoleSensor::D435HoleSensor(const Scene &scene, const D435Config &d435, doubl
   m_last.reason = "no frame yet";
 }
 
+CaptureRequest D435HoleSensor::windowRequest(const PixelWindow &w, NoiseFrame frame)
+{
+  CaptureRequest request;
+  request.window = ImageWindow{static_cast<unsigned int>(w.u0), static_cast<unsigned int>(w.v0),
+                               static_cast<unsigned int>(w.width), static_cast<unsigned int>(w.height)};
+  request.frame = frame;
+  return request;
+}
+
 HoleMeasurement D435HoleSensor::measure(const vpHomogeneousMatrix &wMc, double t)
 {
   if (t + 1e-9 < m_nextFrame)
@@ -56,21 +65,30 @@ HoleMeasurement D435HoleSensor::measure(const vpHomogeneousMatrix &wMc, double t
   // for the whole image, which is this frame again (the same pose, extras and noise).
   const std::optional<PixelWindow> window =
       m_coverage == D435Coverage::SearchWindow ? m_detector.searchWindow(m_intrinsics) : std::nullopt;
+  bool wholeFrame = !window;
+  auto wholeFrameAgain = [&]() -> const std::vector<std::uint16_t> & {
+    wholeFrame = true;
+    m_d435.capture(wMc, CaptureRequest{std::nullopt, NoiseFrame::Same, false}, m_capture);
+    return m_capture.depth.mm;
+  };
   if (window) {
-    CaptureRequest request;
-    request.window = ImageWindow{static_cast<unsigned int>(window->u0), static_cast<unsigned int>(window->v0),
-                                 static_cast<unsigned int>(window->width), static_cast<unsigned int>(window->height)};
-    m_d435.capture(wMc, request, m_capture);
-    m_detection = m_detector.detect(
-        m_capture.depth.mm,
-        [&]() -> const std::vector<std::uint16_t> & {
-          m_d435.capture(wMc, CaptureRequest{std::nullopt, NoiseFrame::Same, false}, m_capture);
-          return m_capture.depth.mm;
-        },
-        m_intrinsics);
+    m_d435.capture(wMc, windowRequest(*window), m_capture);
+    m_detection = m_detector.detect(m_capture.depth.mm, wholeFrameAgain, m_intrinsics);
   } else {
     m_d435.capture(wMc, m_capture, false);
     m_detection = m_detector.detect(m_capture.depth.mm, m_intrinsics);
+  }
+  if (m_refineWholeFrame && wholeFrame && m_detection.found && m_coverage == D435Coverage::SearchWindow) {
+    // The same frame again, in the window round what the whole frame found.
+    params.expectedPosition = vpColVector(m_detection.cMh.getTranslationVector());
+    m_detector.setParams(params);
+    if (const std::optional<PixelWindow> around = m_detector.searchWindow(m_intrinsics)) {
+      const HoleDetection whole = m_detection;
+      m_d435.capture(wMc, windowRequest(*around, NoiseFrame::Same), m_capture);
+      m_detection = m_detector.detect(m_capture.depth.mm, wholeFrameAgain, m_intrinsics);
+      if (!m_detection.found)
+        m_detection = whole;
+    }
   }
   params.fitBoreAxis = boreWanted;
   m_detector.setParams(params);

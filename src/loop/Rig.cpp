@@ -35,6 +35,8 @@ void addSensor(Rig &rig, const RunSpec &c, const IdealCameraSpec &)
 void addSensor(Rig &rig, const RunSpec &c, const D435CameraSpec &d)
 {
   auto sensor = std::make_unique<D435HoleSensor>(c.scene, d.d435, d.fps, servoDetectorParams(c, d), d.boreCheckEvery);
+  // The filter weighs each detection by its covariance: it wants the window's detection, even of the first frame.
+  sensor->setRefineWholeFrame(c.measurement.filter == MeasurementFilter::Fused);
   D435HoleSensor *s = sensor.get();
   rig.depth = [s]() { return DepthView{&s->lastCapture().depth, &s->camera()}; };
   rig.sensorCounters = [s]() { return SensorCounters{s->frames(), s->boreChecks()}; };

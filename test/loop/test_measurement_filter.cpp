@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// measurement.filter: none by default, fused on request for the d435 camera only, and its keys checked.
+// measurement.filter: fused by default for the d435 camera, none for the ideal one (which has no covariance), and
+// its keys checked.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -25,11 +26,13 @@ p2pvs::RunSpec load(const std::string &extra)
 
 } // namespace
 
-TEST(MeasurementFilterConfig, NoneByDefaultFusedOnRequestForTheD435)
+TEST(MeasurementFilterConfig, FusedByDefaultForTheD435NoneForTheIdealCamera)
 {
   EXPECT_EQ(load("").measurement.filter, MeasurementFilter::None);
-  EXPECT_EQ(load("camera: {type: d435}\n").measurement.filter, MeasurementFilter::None);
-  EXPECT_EQ(load("camera: {type: d435}\nmeasurement: {filter: fused}\n").measurement.filter, MeasurementFilter::Fused);
+  EXPECT_EQ(load("camera: {type: d435}\n").measurement.filter, MeasurementFilter::Fused);
+  EXPECT_EQ(load("camera: {type: d435}\nmeasurement: {filter: none}\n").measurement.filter, MeasurementFilter::None);
+  EXPECT_EQ(p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml").measurement.filter, MeasurementFilter::Fused);
+  EXPECT_EQ(p2pvs::loadRunSpecFile("config/paper_experiment.yaml").measurement.filter, MeasurementFilter::None);
 }
 
 TEST(MeasurementFilterConfig, TheFilterKeysAreRead)

@@ -51,6 +51,18 @@ public:
   //! Primitives that move with time (an occluder, the robot's links), set before each frame is rendered.
   void setMovingPrimitives(std::function<std::vector<Primitive>(double t)> at) { m_moving = std::move(at); }
 
+  /*!
+    When set, a detection made on the whole frame (the first frame, with no prediction, or a frame whose window held
+    no hole) is made again on the same frame (the same noise) in the search window round the mouth it found, and
+    that one is returned when it finds the hole. The whole frame's wall plane is fitted over a patch of wall tens of
+    centimetres wide: a small error of its normal (the depth noise lies along the rays, not across the plane), times
+    that lever arm to the hole, puts the mouth a few tenths of a millimetre off along the wall's normal, several
+    times the plane fit's own covariance says; the window's plane is centred on the hole. Off by default: the
+    measurements are then those of the previous releases, bit for bit (measurement.filter none); the fused filter
+    turns it on, since it weighs each detection by its covariance.
+  */
+  void setRefineWholeFrame(bool refine) { m_refineWholeFrame = refine; }
+
   //! D435Coverage::SearchWindow by default; WholeImage when the depth is wanted for more than the detector.
   void setCoverage(D435Coverage coverage) { m_coverage = coverage; }
   //! The last frame rendered (depth, and what the D435 model made of it): with D435Coverage::SearchWindow,
@@ -66,6 +78,8 @@ public:
   int boreChecks() const { return m_boreChecks; }
 
 private:
+  static CaptureRequest windowRequest(const PixelWindow &w, NoiseFrame frame = NoiseFrame::Next);
+
   CameraModel m_camera;
   SimulatedD435 m_d435;
   HoleDetector m_detector;
@@ -82,6 +96,7 @@ private:
   HoleMeasurement m_last;
   std::function<std::vector<Primitive>(double)> m_moving;
   D435Coverage m_coverage = D435Coverage::SearchWindow;
+  bool m_refineWholeFrame = false;
 };
 
 //! The detector's view of a rendered camera's pinhole model.
