@@ -38,8 +38,10 @@ FullRun run(const p2pvs::RunSpec &c, p2pvs::HoleSensor &sensor)
 std::unique_ptr<p2pvs::D435HoleSensor> d435(const p2pvs::RunSpec &c)
 {
   const p2pvs::D435CameraSpec &d = *p2pvs::d435Of(c);
-  return std::make_unique<p2pvs::D435HoleSensor>(c.scene, d.d435, d.fps, p2pvs::servoDetectorParams(c, d),
-                                                  d.boreCheckEvery);
+  auto s = std::make_unique<p2pvs::D435HoleSensor>(c.scene, d.d435, d.fps, p2pvs::servoDetectorParams(c, d),
+                                                    d.boreCheckEvery);
+  s->setRefineWholeFrame(c.measurement.filter == p2pvs::MeasurementFilter::Fused); // as makeRig
+  return s;
 }
 
 // A board 0.25 m in front of the hole's mouth (on the camera's side), there only within [from, until).

@@ -1,0 +1,150 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The whole chain with the fused measurement filter (the d435 default) and the acceleration policy: from drawn
+// visible starts, the true error falls under 1 mm and 0.1 mm within a few tenths over the time-optimal bound the
+// tool's speed and acceleration caps set; a hole that moves mid-run is followed.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <visp3/core/vpThetaUVector.h>
+
+#include <p2pvs/config/ServoConfig.h>
+#include <p2pvs/loop/Campaign.h>
+#include <p2pvs/loop/D435HoleSensor.h>
+#include <p2pvs/loop/Rig.h>
+#include <p2pvs/loop/ServoLoop.h>
+
+namespace
+{
+
+/*!
+  No policy under the caps takes the tool from wMt0 to wMt1 faster than this: the straight line at v_max after a
+  ramp at a_max (and the ramp down), d / v_max + v_max / a_max, for the translation to within `tolerance`, and the
+  same for the rotation with w_max and alpha_max; the longer of the two.
+*/
+double timeOptimalBound(const p2pvs::RunSpec &c, double tolerance)
+{
+  const p2pvs::AccelerationPolicySpec &a = std::get<p2pvs::AccelerationPolicySpec>(c.policy);
+  const vpHomogeneousMatrix wMt0 = p2pvs::initialWMt(c), wMt1 = c.wMh * c.desiredCMh.inverse() * c.cMt;
+  const double travel = (wMt1.getTranslationVector() - wMt0.getTranslationVector()).frobeniusNorm();
+  const double turn = vpThetaUVector((wMt0.inverse() * wMt1).getRotationMatrix()).getTheta();
+  const double translation = std::max(0.0, travel - tolerance) / c.vMax + c.vMax / a.aMax;
+  const double rotation = turn / c.wMax + c.wMax / a.alphaMax;
+  return std::max(translation, rotation);
+}
+
+std::optional<double> convergedAt(const p2pvs::ServoSummary &s, double tolerance)
+{
+  for (const auto &[tol, t] : s.tConvergedAt)
+    if (std::abs(tol - tolerance) < 1e-12)
+      return t;
+  return std::nullopt;
+}
+
+p2pvs::RunSpec accelerationOnTheWholeChain()
+{
+  p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
+  c.policy = p2pvs::AccelerationPolicySpec{};
+  return c;
+}
+
+} // namespace
+
+TEST(FullLoopStarts, FromDrawnVisibleStartsTheFusedChainIsWithinItsBoundsOfTheTimeOptimalOne)
+{
+  const p2pvs::ServoConfigFile file = p2pvs::loadServoConfigFile("config/paper_experiment_full.yaml");
+  ASSERT_EQ(file.run.measurement.filter, p2pvs::MeasurementFilter::Fused);
+  ASSERT_EQ(file.campaign.region, p2pvs::CampaignRegion::Visible);
+  for (int index : {0, 1, 2}) {
+    p2pvs::RunSpec c = accelerationOnTheWholeChain();
+    c.seed = file.campaign.seed + static_cast<unsigned int>(index);
+    c.initialCMh = p2pvs::holePoseFromViewpoint(p2pvs::drawStart(file.campaign, index));
+    const double bound1mm = timeOptimalBound(c, 1e-3), bound01mm = timeOptimalBound(c, 1e-4);
+    // Long enough to see 0.1 mm held for a few seconds after 1.5x its bound.
+    c.duration = c.startDelay + 1.5 * bound01mm + 3.0;
+    c.tolerance = 1e-4;
+    p2pvs::Rig rig = p2pvs::makeRig(c);
+    p2pvs::ServoLoop loop(c, *rig.robot, *rig.sensor);
+    const p2pvs::ServoSummary s = loop.run();
+    EXPECT_EQ(s.status, "ok") << "start " << index;
+    EXPECT_EQ(s.cyclesWithoutMeasurement, 0u) << "start " << index;
+    EXPECT_EQ(s.outliers, 0u) << "start " << index << ": a clean frame gated out";
+    const std::optional<double> t1 = convergedAt(s, 1e-3), t01 = convergedAt(s, 1e-4);
+    ASSERT_TRUE(t1 && t01) << "start " << index << ": final max|e| " << s.finalErrorMax;
+    EXPECT_LE(*t1, 1.2 * bound1mm) << "start " << index << ", bound " << bound1mm << " s";
+    EXPECT_LE(*t01, 1.5 * bound01mm) << "start " << index << ", bound " << bound01mm << " s";
+  }
+}
+
+TEST(FullLoopStarts, ThePapersStartReachesATenthOfAMillimetreWithinOnePointFiveTimesTheBound)
+{
+  p2pvs::RunSpec c = accelerationOnTheWholeChain();
+  const double bound = timeOptimalBound(c, 1e-3);
+  // The tool's travel from the paper's start: 0.3935 m at 50 mm/s after the 1 m/s^2 ramp, 7.90 s to 1 mm.
+  EXPECT_NEAR(bound, 7.90, 0.01);
+  c.duration = c.startDelay + 14.0;
+  p2pvs::Rig rig = p2pvs::makeRig(c);
+  p2pvs::ServoLoop loop(c, *rig.robot, *rig.sensor);
+  const p2pvs::ServoSummary s = loop.run();
+  const std::optional<double> t01 = convergedAt(s, 1e-4);
+  ASSERT_TRUE(t01) << s.finalErrorMax;
+  EXPECT_LE(*t01, 1.5 * bound);
+  EXPECT_EQ(s.cyclesWithoutMeasurement, 0u);
+  EXPECT_EQ(s.outliers, 0u);
+}
+
+namespace
+{
+
+//! The D435 chain whose detections, from a given time on, see the hole moved by `shift` in the world.
+class MovedHole : public p2pvs::HoleSensor
+{
+public:
+  MovedHole(p2pvs::HoleSensor &inner, double at, const vpHomogeneousMatrix &shift)
+      : m_inner(inner), m_at(at), m_shift(shift)
+  {
+  }
+  p2pvs::HoleMeasurement measure(const vpHomogeneousMatrix &wMc, double t) override
+  {
+    p2pvs::HoleMeasurement m = m_inner.measure(wMc, t);
+    if (m.found && m.stamp >= m_at)
+      m.cMh = m.wMc.inverse() * m_shift * m.wMc * m.cMh;
+    return m;
+  }
+  std::string name() const override { return "moved"; }
+
+private:
+  p2pvs::HoleSensor &m_inner;
+  double m_at;
+  vpHomogeneousMatrix m_shift;
+};
+
+} // namespace
+
+TEST(FullLoopStarts, AHoleMovedFiveMillimetresMidRunIsFollowedWithinHalfASecond)
+{
+  p2pvs::RunSpec c = accelerationOnTheWholeChain();
+  c.duration = c.startDelay + 14.0;
+  const double movedAt = c.startDelay + 10.0;            // converged by then (8.4 s after the start)
+  const vpHomogeneousMatrix shift(0, 0.005, 0, 0, 0, 0); // 5 mm along the wall (y_w)
+  p2pvs::Rig rig = p2pvs::makeRig(c);
+  MovedHole sensor(*rig.sensor, movedAt, shift);
+  p2pvs::ServoLoop loop(c, *rig.robot, sensor);
+  loop.setHoleTrajectory([&](double t) { return t >= movedAt ? shift * c.wMh : c.wMh; });
+  double worstAfter = 0;
+  int lostAfter = 0;
+  const p2pvs::ServoSummary s = loop.run([&](const p2pvs::CycleRecord &r) {
+    if (r.t >= movedAt + 0.5) {
+      // The estimate is on the moved hole: its error a tenth of the move at most (the detector's is 0.1 mm).
+      const double e = (r.cMhMeasured.getTranslationVector() - r.cMhTrue.getTranslationVector()).frobeniusNorm();
+      worstAfter = std::max(worstAfter, e);
+    }
+    lostAfter += r.t >= movedAt && !r.detected;
+  });
+  EXPECT_LT(worstAfter, 5e-4);
+  // The gated-out frames hold the estimate from before for at most the consistency window.
+  EXPECT_LE(lostAfter, 30);
+  EXPECT_EQ(s.status, "ok");
+  EXPECT_LT(s.finalErrorMax, 1e-3) << "the servo did not follow the hole";
+}
