@@ -176,3 +176,19 @@ TEST(StartVisibility, ARegionWithNoVisibleStartIsAnError)
   c.d = {0.1, 0.2}; // the wall inside the D435's minimum range everywhere
   EXPECT_THROW(p2pvs::drawStart(c, 0), std::runtime_error);
 }
+
+TEST(StartVisibility, TheRegionKeyIsReadAndCheckedInTheConfig)
+{
+  const std::string minimal =
+      "servo: {}\nposes: {initial_cMh: [0, 0, 1, 0, 0, 0], desired_cMh: [0, 0, 0.5, 0, 0, 0]}\n";
+  auto load = [&](const std::string &extra) {
+    return p2pvs::loadServoConfig(p2pvs::ConfigNode::loadString(minimal + extra, "region.yaml")).campaign;
+  };
+  EXPECT_EQ(load("").region, p2pvs::CampaignRegion::Grid);
+  EXPECT_EQ(load("campaign: {region: visible}\n").region, p2pvs::CampaignRegion::Visible);
+  EXPECT_EQ(load("camera: {type: d435}\n").region, p2pvs::CampaignRegion::Visible);
+  EXPECT_EQ(load("camera: {type: d435}\ncampaign: {region: grid}\n").region, p2pvs::CampaignRegion::Grid);
+  EXPECT_THROW(load("campaign: {region: everywhere}\n"), p2pvs::ConfigError);
+  // The visibility model is the camera's: a 640x480 D435 is narrower than the default 848x480.
+  EXPECT_EQ(load("camera: {type: d435, resolution: 640x480}\n").visibility.camera.width, 640u);
+}
