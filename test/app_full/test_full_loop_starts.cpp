@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <visp3/core/vpMath.h>
 #include <visp3/core/vpThetaUVector.h>
 
+#include <p2pvs/config/SceneConfig.h>
 #include <p2pvs/config/ServoConfig.h>
 #include <p2pvs/loop/Campaign.h>
 #include <p2pvs/loop/D435HoleSensor.h>
@@ -147,4 +149,37 @@ TEST(FullLoopStarts, AHoleMovedFiveMillimetresMidRunIsFollowedWithinHalfASecond)
   EXPECT_LE(lostAfter, 30);
   EXPECT_EQ(s.status, "ok");
   EXPECT_LT(s.finalErrorMax, 1e-3) << "the servo did not follow the hole";
+}
+
+TEST(FullLoopStarts, OnATiltedBoreTheServosAxisNeverFallsBackToTheWallsNormal)
+{
+  for (double tilt : {6.0, 12.0}) {
+    p2pvs::RunSpec c = accelerationOnTheWholeChain();
+    c.duration = c.startDelay + 12.0;
+    c.scene = p2pvs::loadScene(
+        p2pvs::ConfigNode::loadString("floor: {below_hole: 0.6}\nhole: {tilt: [" + std::to_string(tilt) + ", 0]}",
+                                      "tilted-scene"),
+        c.wMh);
+    // The wall's normal in the hole's frame: the hole is the wall turned by the tilt about x.
+    const vpColVector normalInHole = {0.0, std::sin(vpMath::rad(tilt)), std::cos(vpMath::rad(tilt))};
+    p2pvs::Rig rig = p2pvs::makeRig(c);
+    p2pvs::ServoLoop loop(c, *rig.robot, *rig.sensor);
+    double nearestNormal = 180, worstLate = 0;
+    const p2pvs::ServoSummary s = loop.run([&](const p2pvs::CycleRecord &r) {
+      if (!r.servoActive || !r.detected)
+        return;
+      const vpColVector used = r.cMhMeasured.getRotationMatrix().getCol(2);
+      const vpColVector normal = r.cMhTrue.getRotationMatrix() * normalInHole;
+      const vpColVector truth = r.cMhTrue.getRotationMatrix().getCol(2);
+      nearestNormal =
+          std::min(nearestNormal, vpMath::deg(std::acos(std::min(1.0, vpColVector::dotProd(used, normal)))));
+      if (r.t > c.startDelay + 5.0)
+        worstLate = std::max(worstLate, vpMath::deg(std::acos(std::min(1.0, vpColVector::dotProd(used, truth)))));
+    });
+    // Never nearer the normal than half the tilt: the axis held is the bore's, within its fit's tenths of a degree.
+    EXPECT_GT(nearestNormal, 0.5 * tilt) << tilt << " deg";
+    EXPECT_LT(worstLate, 0.5) << tilt << " deg";
+    EXPECT_LE(s.finalAxisDeg, 0.2) << tilt << " deg";
+    EXPECT_EQ(s.status, "ok");
+  }
 }
