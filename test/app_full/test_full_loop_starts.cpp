@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 
 #include <visp3/core/vpMath.h>
 #include <visp3/core/vpThetaUVector.h>
@@ -181,5 +182,38 @@ TEST(FullLoopStarts, OnATiltedBoreTheServosAxisNeverFallsBackToTheWallsNormal)
     EXPECT_LT(worstLate, 0.5) << tilt << " deg";
     EXPECT_LE(s.finalAxisDeg, 0.2) << tilt << " deg";
     EXPECT_EQ(s.status, "ok");
+  }
+}
+
+TEST(FullLoopStarts, TheFirstFramesDetectionIsWithinItsCovarianceOnceRefinedInItsWindow)
+{
+  const p2pvs::RunSpec c = accelerationOnTheWholeChain();
+  const p2pvs::D435CameraSpec &d = *p2pvs::d435Of(c);
+  const vpHomogeneousMatrix wMc = c.wMh * c.initialCMh.inverse();
+  for (unsigned int seed : {1u, 2u, 3u, 4u}) {
+    p2pvs::D435Config d435 = d.d435;
+    d435.settings.seed = seed;
+    double along[2] = {0, 0}, sigma[2] = {0, 0};
+    for (int refine = 0; refine < 2; ++refine) {
+      p2pvs::D435HoleSensor sensor(c.scene, d435, d.fps, p2pvs::servoDetectorParams(c, d), d.boreCheckEvery);
+      sensor.setRefineWholeFrame(refine == 1);
+      const p2pvs::HoleMeasurement m = sensor.measure(wMc, 0.0);
+      ASSERT_TRUE(m.found) << m.reason;
+      // The mouth's error along the wall's normal (the hole's z), against the covariance's spread that way.
+      const vpColVector n = c.initialCMh.getRotationMatrix().getCol(2);
+      const vpColVector e =
+          vpColVector(m.cMh.getTranslationVector()) - vpColVector(c.initialCMh.getTranslationVector());
+      double variance = 0;
+      for (unsigned int i = 0; i < 3; ++i)
+        for (unsigned int j = 0; j < 3; ++j)
+          variance += n[i] * m.covariance[i][j] * n[j];
+      along[refine] = vpColVector::dotProd(e, n);
+      sigma[refine] = std::sqrt(variance);
+    }
+    std::cout << "seed " << seed << ": refined " << along[1] * 1e3 << " mm (sigma " << sigma[1] * 1e3
+              << "), whole frame " << along[0] * 1e3 << " mm (sigma " << sigma[0] * 1e3 << ")\n";
+    EXPECT_LT(std::abs(along[1]), 3 * sigma[1])
+        << "seed " << seed << ": refined " << along[1] * 1e3 << " mm, sigma " << sigma[1] * 1e3 << " mm; whole frame "
+        << along[0] * 1e3 << " mm, sigma " << sigma[0] * 1e3 << " mm";
   }
 }
