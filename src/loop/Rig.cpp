@@ -4,6 +4,7 @@
 #include <p2pvs/sim/KinematicRobot.h>
 
 #include <p2pvs/loop/D435HoleSensor.h>
+#include <p2pvs/loop/RigError.h>
 
 namespace p2pvs
 {
@@ -29,6 +30,10 @@ void addRobot(Rig &rig, const RunSpec &c, const Kr120Spec &k)
 
 void addSensor(Rig &rig, const RunSpec &c, const IdealCameraSpec &)
 {
+  // Its measurements carry no covariance: the filter would reject every one and the run would never start.
+  if (c.measurement.filter == MeasurementFilter::Fused)
+    throw RigError(c.source + ": measurement.filter fused needs the d435 camera (the ideal camera's measurements have "
+                              "no covariance); use none");
   rig.sensor = std::make_unique<IdealHoleSensor>(c.wMh);
 }
 

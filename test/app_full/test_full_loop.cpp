@@ -194,8 +194,10 @@ TEST(FullLoop, TheAccelerationPolicyConvergesWithoutOscillationOnTheKr120WithBot
   const p2pvs::RunSpec withD435 = fastConfig(16.0);
   for (const std::string camera : {"ideal", "d435"}) {
     p2pvs::RunSpec c = withD435;
-    if (camera == "ideal")
+    if (camera == "ideal") {
       c.camera = p2pvs::IdealCameraSpec{};
+      c.measurement.filter = p2pvs::MeasurementFilter::None; // its measurements have no covariance to fuse by
+    }
     p2pvs::Rig rig = p2pvs::makeRig(c);
     p2pvs::ServoLoop loop(c, *rig.robot, *rig.sensor);
     // The D435's pose noise (0.1 to 0.2 mm here) is no oscillation: a dead band of 0.5 mm for it, 10 um without.

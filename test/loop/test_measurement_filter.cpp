@@ -9,6 +9,8 @@
 
 #include <p2pvs/loop/MeasurementTracker.h>
 #include <p2pvs/config/ServoConfig.h>
+#include <p2pvs/loop/Rig.h>
+#include <p2pvs/loop/RigError.h>
 
 using p2pvs::ConfigError;
 using p2pvs::ConfigNode;
@@ -113,4 +115,13 @@ TEST(MeasurementTrackerFused, AJumpIsAnOutlierTheEstimateHoldsAndAMoveIsFollowed
   st = tracker.update(bare, bare.wMc, t);
   EXPECT_FALSE(st.valid);
   EXPECT_NE(st.reason.find("rejected by the filter"), std::string::npos) << st.reason;
+}
+
+TEST(MeasurementFilterConfig, ARunSpecAskingToFuseTheIdealCamerasMeasurementsIsRefusedByTheRig)
+{
+  p2pvs::RunSpec c = load(""); // the ideal camera
+  c.measurement.filter = MeasurementFilter::Fused;
+  EXPECT_THROW(p2pvs::makeRig(c), p2pvs::RigError);
+  c.measurement.filter = MeasurementFilter::None;
+  EXPECT_NO_THROW(p2pvs::makeRig(c));
 }
