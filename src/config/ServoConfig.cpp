@@ -60,8 +60,8 @@ MeasurementSettings readMeasurement(const ConfigNode &meas, const CameraSpec &ca
   if (m.timeout < m.stopTime)
     meas.fail("timeout", "a timeout no shorter than stop_time (" + std::to_string(m.stopTime) + " s)");
   const bool withCovariance = std::holds_alternative<D435CameraSpec>(camera);
-  // Opt-in while it matures: on the paper's run it still gates out a few clean frames (README).
-  const std::string filter = meas.getString("filter", "none", {"none", "fused"});
+  // Fused by default where detections carry a covariance (README, "Fusing the hole's measurements").
+  const std::string filter = meas.getString("filter", withCovariance ? "fused" : "none", {"none", "fused"});
   m.filter = filter == "fused" ? MeasurementFilter::Fused : MeasurementFilter::None;
   if (m.filter == MeasurementFilter::Fused && !withCovariance)
     meas.fail("filter", std::string("none with the ") + cameraName(camera) +
@@ -118,7 +118,8 @@ CameraSpec readCamera(const ConfigNode &root, unsigned int seed)
   return d;
 }
 
-CampaignSpec readCampaign(const ConfigNode &root)
+//! The `campaign` section; its region's visibility is that of the run's camera and hole.
+CampaignSpec readCampaign(const ConfigNode &root, const RunSpec &run)
 {
   const ConfigNode n = root.childOrEmpty("campaign");
   CampaignSpec c;
@@ -131,6 +132,11 @@ CampaignSpec readCampaign(const ConfigNode &root)
   c.theta = readInterval(n, "theta", c.theta, IntervalUnit::degrees);
   c.phi = readInterval(n, "phi", c.phi, IntervalUnit::degrees);
   c.threads = n.getInt("threads", c.threads, Bounds::nonNegative());
+  // The full chain cannot servo on a hole it does not see: its campaigns draw visible starts unless told otherwise.
+  const bool d435 = d435Of(run) != nullptr;
+  const std::string region = n.getString("region", d435 ? "visible" : "grid", {"grid", "visible"});
+  c.region = region == "visible" ? CampaignRegion::Visible : CampaignRegion::Grid;
+  c.visibility = startVisibilityFor(run);
   n.finish();
   return c;
 }
@@ -177,7 +183,7 @@ ServoConfigFile loadServoConfig(const ConfigNode &root)
   c.camera = readCamera(root, c.seed);
   c.measurement = readMeasurement(root.childOrEmpty("measurement"), c.camera);
   c.scene = loadScene(root.childOrEmpty("scene"), c.wMh);
-  f.campaign = readCampaign(root);
+  f.campaign = readCampaign(root, c);
   root.finish();
   return f;
 }

@@ -6,6 +6,7 @@
 #include <p2pvs/loop/AsyncHoleSensor.h>
 #include <p2pvs/loop/D435HoleSensor.h>
 #include <p2pvs/loop/KukaRsiRobot.h>
+#include <p2pvs/loop/RigError.h>
 
 namespace p2pvs
 {
@@ -46,12 +47,18 @@ void addRobot(Rig &rig, const RunSpec &c, const KukaRsiSpec &k)
 
 void addSensor(Rig &rig, const RunSpec &c, const IdealCameraSpec &)
 {
+  // Its measurements carry no covariance: the filter would reject every one and the run would never start.
+  if (c.measurement.filter == MeasurementFilter::Fused)
+    throw RigError(c.source + ": measurement.filter fused needs the d435 camera (the ideal camera's measurements have "
+                              "no covariance); use none");
   rig.sensor = std::make_unique<IdealHoleSensor>(c.wMh);
 }
 
 void addSensor(Rig &rig, const RunSpec &c, const D435CameraSpec &d)
 {
   auto sensor = std::make_unique<D435HoleSensor>(c.scene, d.d435, d.fps, servoDetectorParams(c, d), d.boreCheckEvery);
+  // The filter weighs each detection by its covariance: it wants the window's detection, even of the first frame.
+  sensor->setRefineWholeFrame(c.measurement.filter == MeasurementFilter::Fused);
   if (kukaRsiOf(c)) {
     // On a controller's clock a reply never waits on a render or a detection: the vision thread does them. The
     // sensor's frames are then the thread's alone, so no hook reads them.

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// measurement.filter: none by default, fused on request for the d435 camera only, and its keys checked.
+// measurement.filter: fused by default for the d435 camera, none for the ideal one (which has no covariance), and
+// its keys checked.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -8,6 +9,8 @@
 
 #include <p2pvs/loop/MeasurementTracker.h>
 #include <p2pvs/config/ServoConfig.h>
+#include <p2pvs/loop/Rig.h>
+#include <p2pvs/loop/RigError.h>
 
 using p2pvs::ConfigError;
 using p2pvs::ConfigNode;
@@ -25,11 +28,13 @@ p2pvs::RunSpec load(const std::string &extra)
 
 } // namespace
 
-TEST(MeasurementFilterConfig, NoneByDefaultFusedOnRequestForTheD435)
+TEST(MeasurementFilterConfig, FusedByDefaultForTheD435NoneForTheIdealCamera)
 {
   EXPECT_EQ(load("").measurement.filter, MeasurementFilter::None);
-  EXPECT_EQ(load("camera: {type: d435}\n").measurement.filter, MeasurementFilter::None);
-  EXPECT_EQ(load("camera: {type: d435}\nmeasurement: {filter: fused}\n").measurement.filter, MeasurementFilter::Fused);
+  EXPECT_EQ(load("camera: {type: d435}\n").measurement.filter, MeasurementFilter::Fused);
+  EXPECT_EQ(load("camera: {type: d435}\nmeasurement: {filter: none}\n").measurement.filter, MeasurementFilter::None);
+  EXPECT_EQ(p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml").measurement.filter, MeasurementFilter::Fused);
+  EXPECT_EQ(p2pvs::loadRunSpecFile("config/paper_experiment.yaml").measurement.filter, MeasurementFilter::None);
 }
 
 TEST(MeasurementFilterConfig, TheFilterKeysAreRead)
@@ -110,4 +115,13 @@ TEST(MeasurementTrackerFused, AJumpIsAnOutlierTheEstimateHoldsAndAMoveIsFollowed
   st = tracker.update(bare, bare.wMc, t);
   EXPECT_FALSE(st.valid);
   EXPECT_NE(st.reason.find("rejected by the filter"), std::string::npos) << st.reason;
+}
+
+TEST(MeasurementFilterConfig, ARunSpecAskingToFuseTheIdealCamerasMeasurementsIsRefusedByTheRig)
+{
+  p2pvs::RunSpec c = load(""); // the ideal camera
+  c.measurement.filter = MeasurementFilter::Fused;
+  EXPECT_THROW(p2pvs::makeRig(c), p2pvs::RigError);
+  c.measurement.filter = MeasurementFilter::None;
+  EXPECT_NO_THROW(p2pvs::makeRig(c));
 }
