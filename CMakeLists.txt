@@ -23,10 +23,11 @@ include(cmake/Rooms.cmake)
 include(cmake/BuildFlags.cmake)
 
 # Rooms, in dependency order: app -> config -> loop -> sim, vision -> features; sim, vision -> devices (header-only
-# hardware facts); rsi stands alone (UDP and KUKA's telegrams; its ViSP robot uses ViSP only).
+# hardware facts); rsi stands alone (UDP and KUKA's telegrams; its ViSP robot uses ViSP only); posestream (an external
+# localiser's hole poses over UDP) reuses rsi's UdpSocket and knows nothing of the servo.
 add_subdirectory(src/features)
 if(P2PVS_BUILD_APP)
-  foreach(room devices vision sim loop config rsi app)
+  foreach(room devices vision sim loop config rsi posestream app)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${room}/CMakeLists.txt)
       add_subdirectory(src/${room})
     endif()

@@ -1,0 +1,17 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+# The pose stream room (built with the app, like rsi).
+if(NOT TARGET p2pvs_posestream)
+  return()
+endif()
+p2pvs_add_test(test_posestream
+  SOURCES test_pose_message.cpp test_pose_stream_link.cpp
+  LIBS p2pvs_posestream LABELS fast)
+
+# The parser's seeded fuzz, compiled from its sources with the sanitizers (GCC and Clang have both).
+p2pvs_add_test(test_posestream_fuzz
+  SOURCES test_pose_message_fuzz.cpp ${PROJECT_SOURCE_DIR}/src/posestream/PoseMessageParser.cpp
+          ${PROJECT_SOURCE_DIR}/src/posestream/PoseMessageWriter.cpp
+  LABELS fuzz)
+target_include_directories(test_posestream_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src/posestream/include)
+target_compile_options(test_posestream_fuzz PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all)
+target_link_options(test_posestream_fuzz PRIVATE -fsanitize=address,undefined)
