@@ -77,8 +77,16 @@ int runServoCommand(const ServoOptions &o)
   } // the log is complete on disk before the plots read it
   const std::optional<JointsReport> joints =
       rig.joints ? std::optional<JointsReport>(rig.joints->report()) : std::nullopt;
-  writeSummaryJson((std::filesystem::path(o.out) / "summary.json").string(), summary, config, joints);
+  const std::vector<std::pair<std::string, double>> cameraCounters =
+      rig.cameraCounters ? rig.cameraCounters() : std::vector<std::pair<std::string, double>>{};
+  writeSummaryJson((std::filesystem::path(o.out) / "summary.json").string(), summary, config, joints, cameraCounters);
   printSummary(summary, config);
+  if (!cameraCounters.empty()) {
+    std::cout << "  " << cameraName(config.camera) << ":";
+    for (const auto &[name, value] : cameraCounters)
+      std::cout << " " << name << " " << value;
+    std::cout << "\n";
+  }
   if (joints) {
     std::cout << "  " << robotName(config.robot) << ": measured max speeds " << summary.maxMeasuredVNorm << " m/s, "
               << vpMath::deg(summary.maxMeasuredWNorm) << " deg/s; joint limit "

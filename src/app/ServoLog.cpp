@@ -87,7 +87,8 @@ nlohmann::json jointsJson(const JointsReport &r)
 } // namespace
 
 void writeSummaryJson(const std::string &path, const ServoSummary &s, const RunSpec &c,
-                      const std::optional<JointsReport> &joints)
+                      const std::optional<JointsReport> &joints,
+                      const std::vector<std::pair<std::string, double>> &cameraCounters)
 {
   using nlohmann::json;
   auto optional = [](const std::optional<double> &v) { return v ? json(*v) : json(nullptr); };
@@ -133,6 +134,12 @@ void writeSummaryJson(const std::string &path, const ServoSummary &s, const RunS
   addRunSettings(j, c);
   if (joints)
     j[robotName(c.robot)] = jointsJson(*joints);
+  if (!cameraCounters.empty()) {
+    json counts = json::object();
+    for (const auto &[name, value] : cameraCounters)
+      counts[name] = value;
+    j[cameraName(c.camera)] = counts;
+  }
   j["config"] = c.source;
   std::ofstream out(path);
   if (!out)

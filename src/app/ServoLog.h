@@ -36,8 +36,12 @@ private:
 //! The settings a summary.json names its run by: form, saturation, robot, camera (servo and campaign summaries).
 void addRunSettings(nlohmann::json &j, const RunSpec &c);
 
-//! summary.json, with the config's key figures beside the results; an arm's joint report under the robot's name.
+/*!
+  summary.json, with the config's key figures beside the results; an arm's joint report under the robot's name, a
+  camera's counts (the pose stream's datagrams), when it has some, under the camera's name.
+*/
 void writeSummaryJson(const std::string &path, const ServoSummary &s, const RunSpec &c,
-                      const std::optional<JointsReport> &joints = std::nullopt);
+                      const std::optional<JointsReport> &joints = std::nullopt,
+                      const std::vector<std::pair<std::string, double>> &cameraCounters = {});
 
 } // namespace p2pvs

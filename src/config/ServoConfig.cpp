@@ -8,6 +8,7 @@
 #include <p2pvs/config/SceneConfig.h>
 #include <p2pvs/loop/Kr120Rig.h>
 #include <p2pvs/loop/KukaPose.h>
+#include <p2pvs/posestream/PoseStreamReceiver.h>
 
 namespace p2pvs
 {
@@ -95,14 +96,37 @@ RobotSpec readRobot(const ConfigNode &root, const RunSpec &c)
   return k;
 }
 
+//! `camera: {type: pose_stream, ...}`: where to listen, whom to hear (docs/pose_stream.md).
+PoseStreamCameraSpec readPoseStream(const ConfigNode &o)
+{
+  PoseStreamCameraSpec p;
+  rsi::UdpAddress address;
+  std::string error;
+  const std::string bind = o.getString("bind", p.bind);
+  if (!posestream::parseHostPort(bind, false, address, error) || address.port != 0)
+    o.fail("bind", "a numeric IPv4 address without a port (the port is `port`)");
+  p.bind = address.host;
+  p.port = static_cast<std::uint16_t>(o.getInt("port", std::nullopt, Bounds::range(1, 65535)));
+  const std::string sender = o.getString("sender");
+  if (!posestream::parseHostPort(sender, false, address, error))
+    o.fail("sender", "the localiser's numeric IPv4 address, HOST or HOST:PORT (" + error + ")");
+  p.sender = address.host;
+  p.senderPort = address.port;
+  p.latency = o.getDouble("latency", p.latency, Bounds::range(0, 1), "s");
+  o.finish();
+  return p;
+}
+
 CameraSpec readCamera(const ConfigNode &root, unsigned int seed)
 {
-  const ConfigNode::Mode camera = root.mode("camera", "ideal", {"ideal", "d435"});
+  const ConfigNode::Mode camera = root.mode("camera", "ideal", {"ideal", "d435", "pose_stream"});
   const ConfigNode &o = *camera.options;
   if (camera.type == "ideal") {
     o.finish();
     return IdealCameraSpec{};
   }
+  if (camera.type == "pose_stream")
+    return readPoseStream(o);
   D435CameraSpec d;
   d.fps = o.getInt("fps", d.fps, Bounds::positive());
   if (d.fps != 30 && d.fps != 60 && d.fps != 90)

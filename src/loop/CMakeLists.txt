@@ -10,13 +10,15 @@ add_library(p2pvs_loop STATIC
   Kr120Rig.cpp
   KukaPose.cpp
   MeasurementTracker.cpp
+  PoseStreamHoleSensor.cpp
   Rig.cpp
   RunSpec.cpp
   ServoLoop.cpp
   Statistics.cpp
   SummaryAccumulator.cpp
   Viewpoint.cpp
+  WallClockRobot.cpp
 )
 target_include_directories(p2pvs_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(p2pvs_loop PUBLIC p2pvs_features p2pvs_sim p2pvs_vision)
+target_link_libraries(p2pvs_loop PUBLIC p2pvs_features p2pvs_sim p2pvs_vision p2pvs_posestream)
 target_compile_options(p2pvs_loop PRIVATE -Wall -Wextra)

@@ -4,6 +4,8 @@
 #include <p2pvs/sim/KinematicRobot.h>
 
 #include <p2pvs/loop/D435HoleSensor.h>
+#include <p2pvs/loop/PoseStreamHoleSensor.h>
+#include <p2pvs/loop/WallClockRobot.h>
 
 namespace p2pvs
 {
@@ -45,6 +47,39 @@ void addSensor(Rig &rig, const RunSpec &c, const D435CameraSpec &d)
   rig.sensor = std::move(sensor);
 }
 
+void addSensor(Rig &rig, const RunSpec &, const PoseStreamCameraSpec &p)
+{
+  posestream::PoseStreamReceiverOptions o;
+  o.bind = {p.bind, p.port};
+  o.sender = {p.sender, p.senderPort};
+  posestream::PoseStreamReceiver::OpenResult opened = posestream::PoseStreamReceiver::open(o);
+  if (!opened.receiver)
+    throw RigError(opened.error);
+  auto sensor = std::make_unique<PoseStreamHoleSensor>(std::move(opened.receiver), p.latency);
+  const PoseStreamHoleSensor *s = sensor.get();
+  rig.cameraCounters = [s]() {
+    const posestream::PoseStreamCounters n = s->counters();
+    return std::vector<std::pair<std::string, double>>{
+        {"datagrams", double(n.datagrams)},     {"accepted", double(n.accepted)},
+        {"not_found", double(n.notFound)},      {"used", double(s->framesUsed())},
+        {"wrong_sender", double(n.wrongSender)}, {"oversized", double(n.oversized)},
+        {"malformed", double(n.malformed)},     {"out_of_order", double(n.outOfOrder)},
+        {"seq_gaps", double(n.seqGaps)},        {"restarts", double(n.restarts)},
+        {"socket_errors", double(n.socketErrors)}};
+  };
+  // After the robot's columns, if any: the seq of the message in use and the stream's counts so far.
+  rig.logColumns.insert(rig.logColumns.end(), {"stream_seq", "stream_accepted", "stream_refused"});
+  rig.logValues = [s, robot = std::move(rig.logValues)](std::vector<double> &out) {
+    if (robot)
+      robot(out);
+    const posestream::PoseStreamCounters n = s->counters();
+    out.push_back(s->lastSeq());
+    out.push_back(double(n.accepted));
+    out.push_back(double(n.wrongSender + n.oversized + n.malformed + n.outOfOrder));
+  };
+  rig.sensor = std::move(sensor);
+}
+
 } // namespace
 
 Rig makeRig(const RunSpec &c)
@@ -52,6 +87,11 @@ Rig makeRig(const RunSpec &c)
   Rig rig;
   std::visit([&](const auto &robot) { addRobot(rig, c, robot); }, c.robot);
   std::visit([&](const auto &camera) { addSensor(rig, c, camera); }, c.camera);
+  // A sensor outside the simulation sees the wall clock: a simulated robot must keep to it.
+  const bool simulatedRobot =
+      std::holds_alternative<KinematicSpec>(c.robot) || std::holds_alternative<Kr120Spec>(c.robot);
+  if (std::holds_alternative<PoseStreamCameraSpec>(c.camera) && simulatedRobot)
+    rig.robot = std::make_unique<WallClockRobot>(std::move(rig.robot));
   return rig;
 }
 

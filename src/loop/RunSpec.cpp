@@ -24,7 +24,8 @@ const char *robotName(const RobotSpec &robot)
 const char *cameraName(const CameraSpec &camera)
 {
   return std::visit(Overloaded{[](const IdealCameraSpec &) { return "ideal"; },
-                               [](const D435CameraSpec &) { return "d435"; }},
+                               [](const D435CameraSpec &) { return "d435"; },
+                               [](const PoseStreamCameraSpec &) { return "pose_stream"; }},
                     camera);
 }
 

@@ -15,3 +15,7 @@ p2pvs_add_test(test_posestream_fuzz
 target_include_directories(test_posestream_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src/posestream/include)
 target_compile_options(test_posestream_fuzz PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all)
 target_link_options(test_posestream_fuzz PRIVATE -fsanitize=address,undefined)
+
+# The servo on the pose stream, in real time (about 16 s of wall time) with the kinematic robot.
+p2pvs_add_test(test_posestream_servo SOURCES test_pose_stream_servo.cpp LIBS p2pvs_config TIMEOUT 300)
+p2pvs_add_test(test_posestream_config SOURCES test_pose_stream_config.cpp LIBS p2pvs_config LABELS fast)

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <p2pvs/sim/CameraModel.h>
@@ -54,11 +55,14 @@ struct Rig {
   std::function<void(std::function<std::vector<Primitive>(double t)>)> setMovingPrimitives;
   //! How much of each frame is rendered (rendered cameras): WholeImage when the whole depth is wanted (a video).
   std::function<void(D435Coverage)> setCoverage;
+  //! Named counts of a camera outside the simulation (the pose stream's datagrams), for the summary.
+  std::function<std::vector<std::pair<std::string, double>>()> cameraCounters;
 };
 
 /*!
-  Builds the rig of a spec: the robot at the pose that puts the camera at initial_cMh, and the sensor.
-  \exception RigError when the KR120 cannot reach the start or the goal.
+  Builds the rig of a spec: the robot at the pose that puts the camera at initial_cMh, and the sensor. With the
+  pose_stream camera a simulated robot is held to the wall clock (WallClockRobot).
+  \exception RigError when the KR120 cannot reach the start or the goal, or the pose stream's address cannot be bound.
 */
 Rig makeRig(const RunSpec &spec);
 

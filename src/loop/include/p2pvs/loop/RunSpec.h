@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <variant>
 
@@ -60,8 +61,21 @@ struct D435CameraSpec {
   int boreCheckEvery = 10;
 };
 
+/*!
+  `camera: pose_stream`: the hole pose cMh from an external localiser (any camera and detector), one UDP datagram per
+  measurement (docs/pose_stream.md), each aged and held by the MeasurementTracker like a simulated camera's frames.
+  The loop then runs in real time: a simulated robot is paced to the wall clock, one cycle per tau.
+*/
+struct PoseStreamCameraSpec {
+  std::string bind = "0.0.0.0";     //!< the local IPv4 address listened on
+  std::uint16_t port = 0;           //!< the local UDP port (a config must give it)
+  std::string sender = "127.0.0.1"; //!< the localiser's IPv4 address: datagrams from anyone else are dropped
+  std::uint16_t senderPort = 0;     //!< the localiser's UDP port; 0: any port of that address
+  double latency = 0;               //!< s from the image to the datagram's arrival, taken off the arrival time
+};
+
 //! The camera of a run: the `camera` key.
-using CameraSpec = std::variant<IdealCameraSpec, D435CameraSpec>;
+using CameraSpec = std::variant<IdealCameraSpec, D435CameraSpec, PoseStreamCameraSpec>;
 
 //! The paper's policy, vpBetaSaturation (docs/policies.md).
 struct BetaPolicySpec {
@@ -108,7 +122,7 @@ struct RunSpec {
 
 //! The names the config and the logs use for the alternatives: "kinematic" or "kr120".
 const char *robotName(const RobotSpec &robot);
-//! "ideal" or "d435".
+//! "ideal", "d435" or "pose_stream".
 const char *cameraName(const CameraSpec &camera);
 //! "beta" or "acceleration".
 const char *policyName(const PolicySpec &policy);

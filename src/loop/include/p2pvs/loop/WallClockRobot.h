@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+
+#include <chrono>
+#include <memory>
+
+#include <p2pvs/sim/Robot.h>
+
+namespace p2pvs
+{
+
+/*!
+  A simulated robot held to the wall clock: step k returns no earlier than k tau after the first step started, so
+  that the loop's time is real time, as it is for a sensor outside the simulation (the pose stream). A step that
+  ends late is not caught up by shorter ones: past a tenth of a second behind, the clock starts again from now, so a
+  stall shows as one long cycle rather than a burst of short ones.
+*/
+class WallClockRobot : public Robot
+{
+public:
+  explicit WallClockRobot(std::unique_ptr<Robot> robot) : m_robot(std::move(robot)) {}
+
+  RobotStepReport step(const vpColVector &toolTwist, double tau) override;
+  vpHomogeneousMatrix wMt() const override { return m_robot->wMt(); }
+  vpColVector measuredToolTwist() const override { return m_robot->measuredToolTwist(); }
+  std::string name() const override { return m_robot->name(); }
+  //! Steps that ended more than a tenth of a second behind the clock.
+  unsigned int stalls() const { return m_stalls; }
+
+private:
+  std::unique_ptr<Robot> m_robot;
+  bool m_started = false;
+  std::chrono::steady_clock::time_point m_deadline;
+  unsigned int m_stalls = 0;
+};
+
+} // namespace p2pvs
