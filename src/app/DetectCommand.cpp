@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "DetectCommand.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <visp3/core/vpMath.h>
@@ -18,6 +23,8 @@
 
 #include <p2pvs/config/DetectConfig.h>
 #include <p2pvs/loop/KukaPose.h>
+#include <p2pvs/posestream/PoseStreamReceiver.h>
+#include <p2pvs/posestream/PoseStreamSender.h>
 
 #include "CameraPoseArgument.h"
 
@@ -31,9 +38,96 @@ struct DetectOptions {
   std::string config;
   std::string cameraPose;
   std::optional<unsigned int> seed;
-  std::string depth;
+  std::vector<std::string> depth; //!< depth PNGs, or folders of them (taken in name order)
   std::string intrinsics;
+  std::string send; //!< HOST:PORT: each result also sent as a pose message (docs/pose_stream.md)
+  double rate = 0;  //!< Hz: frames of a sequence are detected and sent at most this often; 0: as fast as they come
 };
+
+//! Sends each detection as one pose-stream message, numbered from 0 and stamped with the wall clock.
+class ResultSender
+{
+public:
+  //! An empty `to` sends nothing; a bad one is an error (false, with the reason on stderr).
+  bool open(const std::string &to)
+  {
+    if (to.empty())
+      return true;
+    rsi::UdpAddress address;
+    std::string error;
+    if (!posestream::parseHostPort(to, true, address, error)) {
+      std::cerr << "error: --send: " << error << std::endl;
+      return false;
+    }
+    posestream::PoseStreamSender::OpenResult r = posestream::PoseStreamSender::open(address);
+    if (!r.sender) {
+      std::cerr << "error: --send: " << r.error << std::endl;
+      return false;
+    }
+    m_sender = std::move(r.sender);
+    m_to = to;
+    return true;
+  }
+
+  //! False when the message could not be sent (a pose out of the message's bounds, a full socket buffer).
+  bool send(const HoleDetection &d)
+  {
+    if (!m_sender)
+      return true;
+    posestream::PoseMessage m;
+    // Seconds since the epoch: a later run of detect has a later t, which a receiver takes as a restart.
+    m.t = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    m.found = d.found;
+    if (d.found) {
+      const std::array<double, 6> p = kukaFromPose(d.cMh);
+      m.x = 1000 * p[0];
+      m.y = 1000 * p[1];
+      m.z = 1000 * p[2];
+      m.a = p[3];
+      m.b = p[4];
+      m.c = p[5];
+    }
+    const bool ok = m_sender->send(m);
+    m_sent += ok ? 1 : 0;
+    if (!ok)
+      std::cerr << "warning: --send: message " << m_sender->nextSeq() - 1 << " was not sent" << std::endl;
+    return ok;
+  }
+
+  ~ResultSender()
+  {
+    if (m_sender)
+      std::cerr << "sent " << m_sent << " pose message(s) to " << m_to << std::endl;
+  }
+
+private:
+  std::unique_ptr<posestream::PoseStreamSender> m_sender;
+  std::string m_to;
+  int m_sent = 0;
+};
+
+//! The depth PNGs named: files as given, folders expanded to their *.png in name order.
+std::optional<std::vector<std::string>> depthFiles(const std::vector<std::string> &inputs)
+{
+  std::vector<std::string> files;
+  for (const std::string &in : inputs) {
+    if (!std::filesystem::is_directory(in)) {
+      files.push_back(in);
+      continue;
+    }
+    std::vector<std::string> found;
+    for (const auto &entry : std::filesystem::directory_iterator(in))
+      if (entry.is_regular_file() && entry.path().extension() == ".png")
+        found.push_back(entry.path().string());
+    if (found.empty()) {
+      std::cerr << "error: --depth: the folder " << in << " holds no .png file" << std::endl;
+      return std::nullopt;
+    }
+    std::sort(found.begin(), found.end());
+    files.insert(files.end(), found.begin(), found.end());
+  }
+  return files;
+}
 
 nlohmann::json pose(const vpHomogeneousMatrix &M)
 {
@@ -113,7 +207,11 @@ int detectRendered(const DetectOptions &o)
   const D435Capture shot = camera.capture(wMc, false);
   const CameraIntrinsics K = intrinsicsOf(config.render.d435.camera);
   HoleDetector detector(config.detector);
+  ResultSender sender;
+  if (!sender.open(o.send))
+    return 2;
   const HoleDetection d = detector.detect(shot.depth.mm, K);
+  sender.send(d);
   // The truth is the first hole of the scene (tilt included), seen from where the camera really was.
   return report(d, wMc.inverse() * config.render.scene.holes.at(0).wMh);
 }
@@ -130,27 +228,50 @@ int detectRecorded(const DetectOptions &o)
   if (!o.config.empty())
     params = loadDetectorParams(ConfigNode::loadFile(o.config).childOrEmpty("detector"));
   params.noise.fx = (*k)[0];
-  DepthImage depth;
-  try {
-    depth = readDepthPng(o.depth);
-  } catch (const std::exception &e) {
-    std::cerr << "error: --depth: " << e.what() << std::endl;
+  const std::optional<std::vector<std::string>> files = depthFiles(o.depth);
+  if (!files)
     return 2;
-  }
-  CameraIntrinsics K;
-  K.fx = (*k)[0];
-  K.fy = (*k)[1];
-  K.cx = (*k)[2];
-  K.cy = (*k)[3];
-  K.width = static_cast<int>(depth.width);
-  K.height = static_cast<int>(depth.height);
-  if (K.cx < 0 || K.cx > K.width || K.cy < 0 || K.cy > K.height) {
-    std::cerr << "error: --intrinsics: the principal point (" << K.cx << ", " << K.cy << ") is outside the " << K.width
-              << "x" << K.height << " depth image" << std::endl;
+  ResultSender sender;
+  if (!sender.open(o.send))
     return 2;
-  }
   HoleDetector detector(params);
-  return report(detector.detect(depth.mm, K), std::nullopt);
+  // A sequence: one compact JSON line per frame, paced to --rate, the detector's prediction carried along.
+  const bool sequence = files->size() > 1;
+  const auto start = std::chrono::steady_clock::now();
+  int found = 0;
+  for (std::size_t i = 0; i < files->size(); ++i) {
+    if (o.rate > 0)
+      std::this_thread::sleep_until(start + std::chrono::duration<double>(static_cast<double>(i) / o.rate));
+    const std::string &file = (*files)[i];
+    DepthImage depth;
+    try {
+      depth = readDepthPng(file);
+    } catch (const std::exception &e) {
+      std::cerr << "error: --depth " << file << ": " << e.what() << std::endl;
+      return 2;
+    }
+    CameraIntrinsics K;
+    K.fx = (*k)[0];
+    K.fy = (*k)[1];
+    K.cx = (*k)[2];
+    K.cy = (*k)[3];
+    K.width = static_cast<int>(depth.width);
+    K.height = static_cast<int>(depth.height);
+    if (K.cx < 0 || K.cx > K.width || K.cy < 0 || K.cy > K.height) {
+      std::cerr << "error: --intrinsics: the principal point (" << K.cx << ", " << K.cy << ") is outside the "
+                << K.width << "x" << K.height << " depth image " << file << std::endl;
+      return 2;
+    }
+    const HoleDetection d = detector.detect(depth.mm, K);
+    sender.send(d);
+    if (!sequence)
+      return report(d, std::nullopt);
+    nlohmann::json j = toJson(d);
+    j["file"] = file;
+    std::cout << j.dump() << std::endl;
+    found += d.found ? 1 : 0;
+  }
+  return found > 0 ? 0 : 1;
 }
 
 } // namespace
@@ -166,15 +287,23 @@ void addDetectCommand(CLI::App &app)
   sub->add_option("--camera-pose", opts->cameraPose,
                   "Render with the hole seen from the camera at cMh = x,y,z,a,b,c (m, deg; R = Rz(a) Ry(b) Rx(c))");
   sub->add_option("--seed", opts->seed, "Noise seed (overrides the config's)");
-  sub->add_option("--depth", opts->depth, "A recorded 16-bit depth PNG in millimetres (librealsense's format)")
-      ->check(CLI::ExistingFile);
+  sub->add_option("--depth", opts->depth,
+                  "A recorded 16-bit depth PNG in millimetres (librealsense's format); several files or a folder of "
+                  "them (name order) make a sequence, one JSON line per frame")
+      ->check(CLI::ExistingPath);
   sub->add_option("--intrinsics", opts->intrinsics, "With --depth: fx,fy,cx,cy of the depth stream (pixels)");
+  sub->add_option("--send", opts->send,
+                  "Also send each result to HOST:PORT as a pose-stream message (docs/pose_stream.md), for a servo "
+                  "with camera pose_stream");
+  sub->add_option("--rate", opts->rate, "With a --depth sequence: at most this many frames per second (0: no pause)")
+      ->check(CLI::NonNegativeNumber);
   sub->callback([opts]() {
     const bool recorded = !opts->depth.empty();
     if (recorded == !opts->cameraPose.empty() || (recorded && opts->intrinsics.empty()) ||
         (!recorded && opts->config.empty())) {
       std::cerr << "error: use either CONFIG.yaml --camera-pose x,y,z,a,b,c [--seed N]\n"
-                << "       or --depth FILE.png --intrinsics fx,fy,cx,cy [--config CONFIG.yaml]" << std::endl;
+                << "       or --depth FILE.png|FOLDER... --intrinsics fx,fy,cx,cy [--config CONFIG.yaml] [--rate HZ]\n"
+                << "       (either with [--send HOST:PORT])" << std::endl;
       throw CLI::RuntimeError(2);
     }
     throw CLI::RuntimeError(recorded ? detectRecorded(*opts) : detectRendered(*opts));

@@ -19,3 +19,8 @@ target_link_options(test_posestream_fuzz PRIVATE -fsanitize=address,undefined)
 # The servo on the pose stream, in real time (about 16 s of wall time) with the kinematic robot.
 p2pvs_add_test(test_posestream_servo SOURCES test_pose_stream_servo.cpp LIBS p2pvs_config TIMEOUT 300)
 p2pvs_add_test(test_posestream_config SOURCES test_pose_stream_config.cpp LIBS p2pvs_config LABELS fast)
+
+# `p2pvs detect --send`, when the app is built.
+if(TARGET p2pvs_app)
+  p2pvs_add_test(test_posestream_detect SOURCES test_detect_send.cpp LIBS p2pvs_app TIMEOUT 300)
+endif()
