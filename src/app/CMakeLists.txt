@@ -16,6 +16,7 @@ add_library(p2pvs_app STATIC
   ScanCommand.cpp
   ServoCommand.cpp
   ServoLog.cpp
+  TruthStream.cpp
   video/DepthPanel.cpp
   video/FrameComposer.cpp
   video/OutsideView.cpp

@@ -24,3 +24,10 @@ p2pvs_add_test(test_posestream_config SOURCES test_pose_stream_config.cpp LIBS p
 if(TARGET p2pvs_app)
   p2pvs_add_test(test_posestream_detect SOURCES test_detect_send.cpp LIBS p2pvs_app TIMEOUT 300)
 endif()
+
+# A localiser for the two-process tests: the true pose heard from the controller, noisy, as a pose stream.
+if(TARGET p2pvs_app)
+  add_executable(posestream_truth_sender truth_sender.cpp)
+  target_link_libraries(posestream_truth_sender PRIVATE p2pvs_app) # the config room and CLI11
+  target_compile_options(posestream_truth_sender PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+endif()
