@@ -22,7 +22,8 @@ p2pvs_add_test(test_posestream_config SOURCES test_pose_stream_config.cpp LIBS p
 
 # `p2pvs detect --send`, when the app is built.
 if(TARGET p2pvs_app)
-  p2pvs_add_test(test_posestream_detect SOURCES test_detect_send.cpp LIBS p2pvs_app TIMEOUT 300)
+  p2pvs_add_test(test_posestream_detect SOURCES test_detect_send.cpp test_servo_command_stream.cpp LIBS p2pvs_app
+                 TIMEOUT 300)
 endif()
 
 # A localiser for the two-process tests: the true pose heard from the controller, noisy, as a pose stream.
