@@ -42,6 +42,9 @@ struct Loaded {
 Loaded load(const std::string &path)
 {
   ServoConfigFile f = loadServoConfigFile(path);
+  // A live stream sees one robot, in real time: it cannot measure a campaign's random starts.
+  if (std::holds_alternative<PoseStreamCameraSpec>(f.run.camera))
+    throw ConfigError(path + ": key 'camera': a simulated camera (ideal or d435) for a campaign, not pose_stream");
   return {std::move(f.run), f.campaign};
 }
 

@@ -32,3 +32,11 @@ if(TARGET p2pvs_app)
   target_link_libraries(posestream_truth_sender PRIVATE p2pvs_app) # the config room and CLI11
   target_compile_options(posestream_truth_sender PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 endif()
+
+# The servo over RSI fed by a pose stream: three processes, once the rsi-controller and the kuka_rsi robot exist.
+if(TARGET p2pvs AND TARGET posestream_truth_sender AND EXISTS ${PROJECT_SOURCE_DIR}/test/rsi/TwoProcess.h)
+  p2pvs_add_test(test_posestream_rsi SOURCES test_pose_stream_rsi.cpp LIBS p2pvs_app TIMEOUT 600)
+  target_compile_definitions(test_posestream_rsi PRIVATE P2PVS_EXE="$<TARGET_FILE:p2pvs>"
+                             TRUTH_SENDER_EXE="$<TARGET_FILE:posestream_truth_sender>")
+  add_dependencies(test_posestream_rsi p2pvs posestream_truth_sender)
+endif()
