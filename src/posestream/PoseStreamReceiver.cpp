@@ -91,11 +91,16 @@ void PoseStreamReceiver::run()
     if (r.status == rsi::UdpReceive::Status::Timeout)
       continue;
     const auto arrival = std::chrono::steady_clock::now();
-    std::lock_guard<std::mutex> lock(m_mutex);
     if (r.status == rsi::UdpReceive::Status::Error) {
-      ++m_counters.socketErrors;
+      {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        ++m_counters.socketErrors;
+      }
+      // A socket that keeps failing must not spin the thread.
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
       continue;
     }
+    std::lock_guard<std::mutex> lock(m_mutex);
     ++m_counters.datagrams;
     const bool fromSender = r.from.sin_addr.s_addr == m_sender.sin_addr.s_addr &&
                             (m_options.sender.port == 0 || r.from.sin_port == m_sender.sin_port);
