@@ -19,6 +19,7 @@
 
 #include "RsiJson.h"
 #include "StopSignal.h"
+#include "TruthStream.h"
 
 namespace p2pvs
 {
@@ -32,6 +33,7 @@ struct ControllerCliOptions {
   std::optional<double> duration;
   std::optional<int> sensorPort;
   std::optional<int> listenPort;
+  std::string truth; //!< HOST:PORT for the true TCP as a pose stream (TruthStream); empty: none
 };
 
 nlohmann::json xyzabcJson(const rsi::XyzAbc &p)
@@ -71,8 +73,18 @@ int runRsiController(const ControllerCliOptions &o)
   std::ofstream csv((std::filesystem::path(o.out) / "controller.csv").string());
   csv << "cycle,ipoc,replied,rk_x,rk_y,rk_z,rk_a,rk_b,rk_c,x,y,z,a,b,c\n";
   std::array<double, 6> maxRkorr{};
+  std::unique_ptr<TruthStream> truth;
+  if (!o.truth.empty()) {
+    std::string error;
+    if (!(truth = TruthStream::open(o.truth, error))) {
+      std::cerr << "error: --truth: " << error << "\n";
+      return 2;
+    }
+  }
   controller.setObserver([&](const rsi::ControllerCycle &k) {
     const rsi::XyzAbc p = k.pose.toXyzAbc();
+    if (truth)
+      truth->send(static_cast<double>(k.cycle) * c.cyclePeriod, p);
     const rsi::XyzAbc &r = k.rkorr;
     csv << k.cycle << ',' << k.ipoc << ',' << (k.replied ? 1 : 0) << ',' << r.x << ',' << r.y << ',' << r.z << ','
         << r.a << ',' << r.b << ',' << r.c << ',' << p.x << ',' << p.y << ',' << p.z << ',' << p.a << ',' << p.b << ','
@@ -160,6 +172,9 @@ void addRsiControllerCommand(CLI::App &app)
       ->check(CLI::Range(1, 65535));
   sub->add_option("--listen-port", opts->listenPort, "The controller's own port (overrides listen.port; 0: any)")
       ->check(CLI::Range(0, 65535));
+  sub->add_option("--truth", opts->truth,
+                  "Also send the true TCP every cycle to HOST:PORT as a pose-stream message (docs/pose_stream.md): "
+                  "the ground truth of a test's localiser");
   sub->callback([opts]() { throw CLI::RuntimeError(runRsiController(*opts)); });
 }
 
