@@ -156,9 +156,12 @@ TEST(PoseStreamRsi, NoisyStreamFromTheControllersTruthConvergesStopsOnTheGapAndR
     if (t[i] - t[bestFrom] >= stopTime + tau) {
       EXPECT_EQ(v[i], 0) << "at t = " << t[i];
       EXPECT_EQ(w[i], 0) << "at t = " << t[i];
-      if (haveRkorr)
-        for (const char *k : {"rk_x", "rk_y", "rk_z", "rk_a", "rk_b", "rk_c"})
+      if (haveRkorr) {
+        // The RKorr sent: zero while the robot rests.
+        for (const char *k : {"rk_x", "rk_y", "rk_z", "rk_a", "rk_b", "rk_c"}) {
           EXPECT_EQ(log[k][i], 0) << k << " at t = " << t[i];
+        }
+      }
     }
   }
   // Resumed: measured and moving again after the gap.
