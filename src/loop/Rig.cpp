@@ -83,11 +83,11 @@ void addSensor(Rig &rig, const RunSpec &, const PoseStreamCameraSpec &p)
   rig.cameraCounters = [s]() {
     const posestream::PoseStreamCounters n = s->counters();
     return std::vector<std::pair<std::string, double>>{
-        {"datagrams", double(n.datagrams)},     {"accepted", double(n.accepted)},
-        {"not_found", double(n.notFound)},      {"used", double(s->framesUsed())},
-        {"wrong_sender", double(n.wrongSender)}, {"oversized", double(n.oversized)},
-        {"malformed", double(n.malformed)},     {"out_of_order", double(n.outOfOrder)},
-        {"seq_gaps", double(n.seqGaps)},        {"restarts", double(n.restarts)},
+        {"datagrams", double(n.datagrams)},       {"accepted", double(n.accepted)},
+        {"not_found", double(n.notFound)},        {"used", double(s->framesUsed())},
+        {"wrong_sender", double(n.wrongSender)},  {"oversized", double(n.oversized)},
+        {"malformed", double(n.malformed)},       {"out_of_order", double(n.outOfOrder)},
+        {"seq_gaps", double(n.seqGaps)},          {"restarts", double(n.restarts)},
         {"socket_errors", double(n.socketErrors)}};
   };
   // After the robot's columns, if any: the seq of the message in use and the stream's counts so far.
