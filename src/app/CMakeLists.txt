@@ -22,6 +22,7 @@ add_library(p2pvs_app STATIC
   ServoCommand.cpp
   ServoLog.cpp
   StopSignal.cpp
+  TruthStream.cpp
   video/DepthPanel.cpp
   video/FrameComposer.cpp
   video/LibavSink.cpp

@@ -47,6 +47,9 @@ Loaded load(const std::string &path)
   if (kukaRsiOf(f.run))
     throw ConfigError(path + ": key 'robot': expected a simulated robot (kinematic or kr120) for a campaign, got "
                              "kuka_rsi (run it with p2pvs servo)");
+  // A live stream sees one robot, in real time: it cannot measure a campaign's random starts.
+  if (std::holds_alternative<PoseStreamCameraSpec>(f.run.camera))
+    throw ConfigError(path + ": key 'camera': a simulated camera (ideal or d435) for a campaign, not pose_stream");
   return {std::move(f.run), f.campaign};
 }
 

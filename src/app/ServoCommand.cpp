@@ -98,11 +98,19 @@ int runServoCommand(const ServoOptions &o)
   } // the log is complete on disk before the plots read it
   const std::optional<JointsReport> joints =
       rig.joints ? std::optional<JointsReport>(rig.joints->report()) : std::nullopt;
+  const std::vector<std::pair<std::string, double>> cameraCounters =
+      rig.cameraCounters ? rig.cameraCounters() : std::vector<std::pair<std::string, double>>{};
   const std::string summaryPath = (std::filesystem::path(o.out) / "summary.json").string();
-  writeSummaryJson(summaryPath, summary, config, joints);
+  writeSummaryJson(summaryPath, summary, config, joints, cameraCounters);
   if (rsiReport)
     addToJsonFile(summaryPath, "rsi", kukaRsiReportJson(*rsiReport));
   printSummary(summary, config);
+  if (!cameraCounters.empty()) {
+    std::cout << "  " << cameraName(config.camera) << ":";
+    for (const auto &[name, value] : cameraCounters)
+      std::cout << " " << name << " " << value;
+    std::cout << "\n";
+  }
   if (rsiReport) {
     const rsi::LinkStatistics &l = rsiReport->link;
     std::cout << "  kuka_rsi: " << l.telegrams << " telegrams, " << l.replies << " replies, latency p50 "
