@@ -3,6 +3,7 @@
 
 #include <visp3/core/vpMath.h>
 
+#include <p2pvs/config/InsertionConfig.h>
 #include <p2pvs/config/IntervalReader.h>
 #include <p2pvs/config/Kr120Config.h>
 #include <p2pvs/config/SceneConfig.h>
@@ -86,8 +87,9 @@ RobotSpec readRobot(const ConfigNode &root, const RunSpec &c)
     return KinematicSpec{};
   }
   const std::string file = o.getString("config", std::string("kr120r2500pro.yaml"));
+  const Kr120ModelError modelError = readModelError(o.childOrEmpty("model_error"));
   o.finish();
-  Kr120Spec k{loadKr120ParamsNamedIn(root.file(), file)};
+  Kr120Spec k{loadKr120ParamsNamedIn(root.file(), file), modelError};
   // The goal must be reachable, or every run is doomed from the start: say so before simulating anything.
   const std::string why = kr120GoalUnreachable(c, k.params);
   if (!why.empty())
@@ -174,6 +176,7 @@ ServoConfigFile loadServoConfig(const ConfigNode &root)
   c.camera = readCamera(root, c.seed);
   c.measurement = readMeasurement(root.childOrEmpty("measurement"), c.camera);
   c.scene = loadScene(root.childOrEmpty("scene"), c.wMh);
+  c.insertion = readInsertion(root, c.vMax);
   f.campaign = readCampaign(root);
   root.finish();
   return f;

@@ -5,7 +5,11 @@ add_library(p2pvs_loop STATIC
   ChiSquare.cpp
   ConvergenceTracker.cpp
   D435HoleSensor.cpp
+  FeedForwardMove.cpp
   HolePoseFilter.cpp
+  InsertionCampaign.cpp
+  InsertionPhase.cpp
+  InsertionSpec.cpp
   IdealKinematicLoop.cpp
   Kr120Rig.cpp
   KukaPose.cpp

@@ -27,12 +27,13 @@ std::unique_ptr<Kr120Robot> makeKr120Robot(const RunSpec &c, const Kr120Spec &k)
   const std::string goal = kr120GoalUnreachable(c, k.params);
   if (!goal.empty())
     throw RigError(c.source + ": the KR120 cannot reach the goal (poses.desired_cMh with poses.wMh): " + goal);
-  Kr120IkResult start;
-  std::unique_ptr<Kr120Robot> robot = Kr120Robot::atPose(k.params, c.cMt, initialWMt(c), Kr120Frame::tool, &start);
-  if (!robot)
+  // The controller places the arm with its nominal IK; under a model error the real arm then stands slightly off.
+  const Kr120Model nominal(k.params, c.cMt);
+  const Kr120IkResult start = solveIk(nominal, initialWMt(c), Kr120Frame::tool, k.params.home);
+  if (!start.ok)
     throw RigError(c.source + ": the KR120 cannot reach the start (poses.initial_cMh with poses.wMh): " +
                    start.reason);
-  return robot;
+  return std::make_unique<Kr120Robot>(k.params, c.cMt, start.q, k.modelError);
 }
 
 std::vector<std::string> kr120LogColumns()

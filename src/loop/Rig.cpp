@@ -14,6 +14,8 @@ namespace
 void addRobot(Rig &rig, const RunSpec &c, const KinematicSpec &)
 {
   rig.robot = std::make_unique<KinematicRobot>(initialWMt(c));
+  const Robot *r = rig.robot.get();
+  rig.believedWMt = [r]() { return r->wMt(); };
 }
 
 void addRobot(Rig &rig, const RunSpec &c, const Kr120Spec &k)
@@ -24,6 +26,7 @@ void addRobot(Rig &rig, const RunSpec &c, const Kr120Spec &k)
   rig.logValues = [r](std::vector<double> &out) { appendKr120LogValues(*r, out); };
   rig.joints = std::make_unique<JointMonitor>(*r);
   rig.arm = [r]() { return armDrawingOf(*r); };
+  rig.believedWMt = [r]() { return r->model().wMt(r->referenceAngles()); };
   rig.robot = std::move(kr);
 }
 

@@ -14,3 +14,7 @@ p2pvs_add_test(test_loop_campaign_threads SOURCES test_campaign_threads.cpp LIBS
 p2pvs_add_test(test_hole_pose_filter SOURCES test_chi_square.cpp test_hole_pose_filter.cpp LIBS p2pvs_loop TIMEOUT 120
                LABELS fast)
 p2pvs_add_test(test_measurement_filter SOURCES test_measurement_filter.cpp LIBS p2pvs_config LABELS fast)
+# robot.model_error on the KR120: a blind move lands millimetres off, the servo converges all the same.
+p2pvs_add_test(test_model_error_loop SOURCES test_model_error_loop.cpp LIBS p2pvs_config TIMEOUT 900)
+# The insertion phase from the stand-off on the kinematic robot: contact simulation, strategies, outcomes.
+p2pvs_add_test(test_insertion_phase SOURCES test_insertion_phase.cpp LIBS p2pvs_config TIMEOUT 600)

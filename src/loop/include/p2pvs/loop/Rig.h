@@ -43,6 +43,9 @@ struct SensorCounters {
 struct Rig {
   std::unique_ptr<Robot> robot;       //!< the spec's robot, at the tool pose that puts the camera at initial_cMh
   std::unique_ptr<HoleSensor> sensor; //!< the spec's camera: the ideal sensor, or the D435 and the hole detector
+  //! The tool pose the controller believes in: its nominal kinematics of its joint readings (the KR120 under a
+  //! model error is elsewhere; the kinematic robot is where it believes).
+  std::function<vpHomogeneousMatrix()> believedWMt;
 
   std::vector<std::string> logColumns;                  //!< extra log.csv columns of this robot (KR120: joints)
   std::function<void(std::vector<double> &)> logValues; //!< their values this cycle, appended

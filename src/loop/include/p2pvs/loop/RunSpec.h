@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 
+#include <optional>
 #include <string>
 #include <variant>
 
@@ -9,9 +10,11 @@
 #include <p2pvs/features/PointToPlaneServo.h>
 #include <p2pvs/sim/CameraModel.h>
 #include <p2pvs/sim/D435.h>
+#include <p2pvs/sim/Kr120ModelError.h>
 #include <p2pvs/sim/Kr120Params.h>
 #include <p2pvs/sim/Scene.h>
 
+#include <p2pvs/loop/InsertionSpec.h>
 #include <p2pvs/loop/MeasurementTracker.h>
 
 namespace p2pvs
@@ -32,6 +35,9 @@ struct KinematicSpec {
 //! `robot: kr120`: the Simbody KUKA KR120 R2500 pro through its joint servo (docs/kr120.md).
 struct Kr120Spec {
   Kr120Params params; //!< read once, when the config is loaded
+  //! How the simulated arm differs from the nominal model its controller keeps (`robot.model_error`; all zero:
+  //! none). Magnitudes and their sources: docs/insertion.md#model-error-of-the-simulated-kr120.
+  Kr120ModelError modelError;
 };
 
 //! The robot of a run: the `robot` key.
@@ -104,6 +110,8 @@ struct RunSpec {
   RobotSpec robot = KinematicSpec{};     //!< what executes the tool twist
   CameraSpec camera = IdealCameraSpec{}; //!< what measures the hole
   Scene scene; //!< the wall, its hole(s) and clutter around wMh (for the d435 camera and the video)
+  //! The insertion phase after convergence (`insertion:`); empty: the run ends at the stand-off.
+  std::optional<InsertionSpec> insertion;
 };
 
 //! The names the config and the logs use for the alternatives: "kinematic" or "kr120".

@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The insertion phase from the stand-off: the tool starts where the servo left it (with a given residual error),
+// the strategy drives it in, the contact simulation judges. Expected outcomes come from the geometry: the chamfer
+// and the tip's rounding capture a lateral error up to their widths plus the radial clearance; past that the tip
+// lands on the wall face.
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include <visp3/core/vpMath.h>
+
+#include <p2pvs/config/ServoConfig.h>
+#include <p2pvs/loop/InsertionPhase.h>
+#include <p2pvs/loop/Rig.h>
+
+namespace p2pvs
+{
+namespace
+{
+
+/*!
+  The peg config's insertion on the kinematic robot with the ideal camera, starting at a stand-off of `standOff` m
+  (shorter than the paper's 0.6 m: the free approach costs nothing but time), the tool off the axis by `lateral` m
+  along the hole's x and tilted by `tilt` rad about its y.
+*/
+RunSpec insertionSpec(const std::string &strategyYaml, double lateral, double tilt, double standOff = 0.05,
+                      const std::string &tool = "{diameter: 0.0495, length: 0.15, tip_radius: 0.002, mass: 1.0}")
+{
+  const std::string text = "duration: 1\nstart_delay: 0.5\nservo: {}\nposes:\n  initial_cMh: [0, 0.15, 1, 0, 0, 0]\n  "
+                           "desired_cMh: [0, 0.15, " +
+                           std::to_string(standOff) +
+                           ", 0, 0, 0]\n  cMt: [0, 0.15, 0, 0, 0, 0]\n  wMh: [2.4, 0, 0.6, -90, 0, -90]\n"
+                           "insertion:\n  strategy: " +
+                           strategyYaml + "\n  depth: 0.02\n  timeout: 10\n  retract_distance: 0.005\n  tool: " + tool +
+                           "\n";
+  RunSpec c = loadServoConfig(ConfigNode::loadString(text, "config/insertion_test.yaml")).run;
+  // The residual error of the servo, as a displacement of the tool at the goal, in the hole frame.
+  const vpHomogeneousMatrix tMh = c.cMt.inverse() * c.desiredCMh;
+  const vpHomogeneousMatrix hMtGoal = tMh.inverse();
+  vpHomogeneousMatrix shift, turn;
+  shift.buildFrom(lateral, 0, 0, 0, 0, 0);
+  turn.buildFrom(0, 0, 0, 0, tilt, 0); // about the tool's y, through its tip
+  const vpHomogeneousMatrix wMt0 = c.wMh * shift * hMtGoal * turn;
+  c.initialCMh = (wMt0 * c.cMt.inverse()).inverse() * c.wMh;
+  return c;
+}
+
+struct Result {
+  InsertionSummary summary;
+  double maxLateralAfterEntry = 0; //!< N, the largest lateral force once the tip is 5 mm in
+};
+
+/*!
+  Runs the phase from the spec's start. By default the servo hands over believing it has converged (its last
+  measurement is the goal, desired_cMh), so the start's offset is the servo's residual error, unseen; with
+  `measured` the handover measurement is the ideal camera's true view instead.
+*/
+Result runInsertion(const RunSpec &c, const std::function<BelievedPose(const Robot &)> &believedOf = {},
+                    bool measured = false)
+{
+  Rig rig = makeRig(c);
+  const BelievedPose believed = believedOf ? believedOf(*rig.robot) : rig.believedWMt;
+  const vpHomogeneousMatrix wMc = rig.robot->wMt() * c.cMt.inverse();
+  const vpHomogeneousMatrix cMh = measured ? rig.sensor->measure(wMc, 0).cMh : c.desiredCMh;
+  InsertionPhase phase(c, *rig.robot, *rig.sensor, believed);
+  Result r;
+  r.summary = phase.run(0, cMh, 0.0, [&](const CycleRecord &, const InsertionCycle &ic) {
+    if (ic.depth > 0.005 && ic.stage != InsertionStage::retract)
+      r.maxLateralAfterEntry = std::max(r.maxLateralAfterEntry, std::hypot(ic.wrench.force[0], ic.wrench.force[1]));
+  });
+  const InsertionSummary &s = r.summary;
+  std::printf("%s: %s (%s) in %.2f s, depth %.2f mm, start %.2f mm / %.2f deg, peak |F| %.1f N, lateral %.1f N "
+              "(%.1f N once in), |M| %.2f N m, penetration %.1f um, %u contact cycles\n",
+              s.strategy.c_str(), toString(s.outcome), s.stopReason.c_str(), s.time, 1e3 * s.finalDepth,
+              1e3 * s.startLateral, vpMath::deg(s.startTilt), s.peakForce, s.peakLateralForce, r.maxLateralAfterEntry,
+              s.peakTorque, 1e6 * s.maxPenetration, s.simulatedCycles);
+  return r;
+}
+
+TEST(InsertionPhase, CompliantPegGoesInFromAnOffsetTheChamferCatches)
+{
+  // 0.6 mm off: more than the 0.25 mm radial clearance, inside the 1 mm chamfer.
+  const RunSpec c = insertionSpec("compliant", 0.6e-3, 0.0);
+  const Result r = runInsertion(c);
+  const InsertionSummary &s = r.summary;
+  EXPECT_EQ(s.outcome, InsertionOutcome::inserted) << s.stopReason;
+  EXPECT_NEAR(s.finalDepth, c.insertion->depth, c.insertion->successBand);
+  EXPECT_TRUE(s.retracted);
+  // The chamfer guides the tip: the contact was simulated and pushed the peg sideways.
+  EXPECT_GT(s.simulatedCycles, 0u);
+  EXPECT_GT(s.peakLateralForce, 0.5);
+  // On a 45 degree chamfer with friction mu, the lateral force is at most (mu + 1)/(1 - mu) times the axial one,
+  // which the admittance holds near push_force; once in the bore the peg slides along it with far less.
+  const double mu = c.insertion->physics.material.staticFriction;
+  const double push = std::get<CompliantStrategy>(c.insertion->strategy).pushForce;
+  EXPECT_LT(s.peakLateralForce, 1.5 * (mu + 1) / (1 - mu) * push);
+  EXPECT_LT(r.maxLateralAfterEntry, 0.5 * push);
+  // Penetration far under the radial clearance.
+  EXPECT_LT(s.maxPenetration, 0.1 * 0.25e-3);
+}
+
+TEST(InsertionPhase, TheHoseTubeEntersWithoutTouching)
+{
+  // c = 0.2: 5 mm of radial clearance swallow a 2 mm offset and a degree of tilt.
+  const RunSpec c =
+      insertionSpec("feed", 2e-3, vpMath::rad(1.0), 0.05, "{diameter: 0.04, length: 0.15, tip_radius: 0.002}");
+  const Result r = runInsertion(c);
+  EXPECT_EQ(r.summary.outcome, InsertionOutcome::inserted) << r.summary.stopReason;
+  EXPECT_LT(r.summary.peakContactForce, 1e-9);
+}
+
+TEST(InsertionPhase, AFeedForwardMoveWithALargeModelErrorMisses)
+{
+  // The controller's kinematics is 5 mm off across the bore: it believes the tool 5 mm from where it is. The blind
+  // approach puts the tip 5 mm off the axis. The mouth catches a rounded tip off by up to the chamfer's width, the
+  // radial clearance and the tip's rounding, 1 + 0.25 + 2 mm: past that the tip lands on the wall face beside the
+  // mouth. The servo, measuring the hole from the camera, is not fooled by the same error.
+  RunSpec c = insertionSpec("feed", 0.0, 0.0);
+  vpHomogeneousMatrix error;
+  error.buildFrom(0, 0.005, 0, 0, 0, 0);
+  const vpHomogeneousMatrix wEw = c.wMh * error * c.wMh.inverse(); // 5 mm along the hole's y, in the world
+  const auto wrongOf = [wEw](const Robot &robot) {
+    const Robot *r = &robot;
+    return BelievedPose([r, wEw]() { return wEw * r->wMt(); });
+  };
+  c.insertion->approach = InsertionApproach::feedForward;
+  {
+    Rig rig = makeRig(c);
+    InsertionPhase phase(c, *rig.robot, *rig.sensor, wrongOf(*rig.robot));
+    const InsertionSummary s = phase.run(0, std::nullopt, 0.0);
+    std::printf("feed-forward, 5 mm model error: %s (%s), depth %.2f mm, lateral %.2f mm, peak |F| %.1f N\n",
+                toString(s.outcome), s.stopReason.c_str(), 1e3 * s.finalDepth, 1e3 * s.finalLateral, s.peakForce);
+    EXPECT_EQ(s.outcome, InsertionOutcome::missed) << s.stopReason;
+    EXPECT_NEAR(s.startLateral, 5e-3, 0.05e-3);
+    EXPECT_LT(s.finalDepth, c.insertion->physics.bore.chamferDepth);
+  }
+  c.insertion->approach = InsertionApproach::servo;
+  const Result res = runInsertion(c, wrongOf, true);
+  EXPECT_EQ(res.summary.outcome, InsertionOutcome::inserted) << res.summary.stopReason;
+}
+
+TEST(InsertionPhase, WithoutAMeasurementOrOverTheStartErrorItDoesNotStart)
+{
+  const RunSpec c = insertionSpec("feed", 0.0, 0.0);
+  Rig rig = makeRig(c);
+  InsertionPhase phase(c, *rig.robot, *rig.sensor, rig.believedWMt);
+  EXPECT_EQ(phase.run(0, std::nullopt, 0.0).outcome, InsertionOutcome::notStarted);
+  EXPECT_EQ(phase.run(0, c.desiredCMh, 1.0).outcome, InsertionOutcome::notStarted);
+}
+
+TEST(InsertionConfig, BadInsertionKeysAreConfigErrors)
+{
+  auto load = [](const std::string &section) {
+    return loadServoConfig(ConfigNode::loadString(
+        "servo: {}\nposes: {initial_cMh: [0, 0, 1, 0, 0, 0], desired_cMh: [0, 0, 0.5, 0, 0, 0]}\n"
+        "insertion:\n" +
+            section,
+        "config/bad.yaml"));
+  };
+  EXPECT_NO_THROW(load("  strategy: {type: spiral, pitch: 0.0005}\n"));
+  EXPECT_THROW(load("  strategy: wiggle\n"), ConfigError);
+  EXPECT_THROW(load("  tool: {diameter: 0.06}\n"), ConfigError);                 // wider than the bore
+  EXPECT_THROW(load("  depth: 0.2\n"), ConfigError);                             // past the bottom
+  EXPECT_THROW(load("  insert_speed: 1.0\n"), ConfigError);                      // over v_max
+  EXPECT_THROW(load("  strategy: {type: spiral, pitch: 0.005}\n"), ConfigError); // steps over the mouth
+  EXPECT_THROW(load("  stop_force: 10\n  warn_force: 40\n"), ConfigError);
+  EXPECT_THROW(load("  typo: 1\n"), ConfigError);
+}
+
+} // namespace
+} // namespace p2pvs
