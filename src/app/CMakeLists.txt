@@ -9,6 +9,8 @@ add_library(p2pvs_app STATIC
   CampaignCommand.cpp
   CampaignIo.cpp
   DetectCommand.cpp
+  InsertionCampaignCommand.cpp
+  InsertionReport.cpp
   Plots.cpp
   Progress.cpp
   RenderCommand.cpp
@@ -39,4 +41,5 @@ add_executable(p2pvs main.cpp)
 target_link_libraries(p2pvs PRIVATE p2pvs_app)
 install(TARGETS p2pvs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_servo.py ${PROJECT_SOURCE_DIR}/scripts/plot_campaign.py
+        ${PROJECT_SOURCE_DIR}/scripts/plot_insertion.py ${PROJECT_SOURCE_DIR}/scripts/plot_insertion_campaign.py
   ${PROJECT_SOURCE_DIR}/scripts/plot_scan.py DESTINATION ${CMAKE_INSTALL_DATADIR}/p2pvs)

@@ -8,9 +8,11 @@
 #include <visp3/core/vpMath.h>
 
 #include <p2pvs/config/ServoConfig.h>
+#include <p2pvs/loop/InsertionPhase.h>
 #include <p2pvs/loop/Rig.h>
 #include <p2pvs/loop/ServoLoop.h>
 
+#include "InsertionReport.h"
 #include "Plots.h"
 #include "ServoLog.h"
 #include "video/ServoVideo.h"
@@ -56,16 +58,23 @@ int runServoCommand(const ServoOptions &o)
   if (video && rig.setCoverage) // the video shows the whole depth frame, not the detector's window of it
     rig.setCoverage(D435Coverage::WholeImage);
   ServoSummary summary;
+  std::optional<InsertionSummary> insertion;
   {
-    ServoLog log((std::filesystem::path(o.out) / "log.csv").string(), rig.logColumns);
-    ServoLoop loop(config, *rig.robot, *rig.sensor);
+    // With an insertion phase, log.csv carries its columns too (zero during the servo).
+    std::vector<std::string> columns = rig.logColumns;
+    if (config.insertion)
+      for (const std::string &col : insertionLogColumns())
+        columns.push_back(col);
+    ServoLog log((std::filesystem::path(o.out) / "log.csv").string(), columns);
     std::vector<double> extra;
-    summary = loop.run([&](const CycleRecord &r) {
+    auto observe = [&](const CycleRecord &r, const InsertionCycle *ic) {
       if (rig.joints)
         rig.joints->observe();
       extra.clear();
       if (rig.logValues)
         rig.logValues(extra);
+      if (config.insertion)
+        appendInsertionLogValues(ic ? *ic : InsertionCycle{}, extra);
       log.write(r, extra);
       if (video && rig.depth) {
         const DepthView d = rig.depth();
@@ -73,12 +82,21 @@ int runServoCommand(const ServoOptions &o)
       } else if (video) {
         video->observe(r);
       }
-    });
+    };
+    const RunWithInsertion run = runServoAndInsertion(
+        config, *rig.robot, *rig.sensor, rig.believedWMt, [&](const CycleRecord &r) { observe(r, nullptr); },
+        [&](const CycleRecord &r, const InsertionCycle &ic) { observe(r, &ic); });
+    summary = run.servo;
+    insertion = run.insertion;
   } // the log is complete on disk before the plots read it
   const std::optional<JointsReport> joints =
       rig.joints ? std::optional<JointsReport>(rig.joints->report()) : std::nullopt;
   writeSummaryJson((std::filesystem::path(o.out) / "summary.json").string(), summary, config, joints);
+  if (insertion)
+    addInsertionToSummary((std::filesystem::path(o.out) / "summary.json").string(), *insertion);
   printSummary(summary, config);
+  if (insertion)
+    std::cout << describe(*insertion) << "\n";
   if (joints) {
     std::cout << "  " << robotName(config.robot) << ": measured max speeds " << summary.maxMeasuredVNorm << " m/s, "
               << vpMath::deg(summary.maxMeasuredWNorm) << " deg/s; joint limit "
@@ -90,6 +108,10 @@ int runServoCommand(const ServoOptions &o)
     std::cout << describe(video->finish()) << "\n";
   if (!o.noPlots && runPlotScript("plot_servo.py", o.out) != 0) {
     std::cerr << "error: the plots could not be made (scripts/plot_servo.py with /usr/bin/python3 and matplotlib)\n";
+    return 3;
+  }
+  if (!o.noPlots && insertion && runPlotScript("plot_insertion.py", o.out) != 0) {
+    std::cerr << "error: the insertion plot could not be made (scripts/plot_insertion.py)\n";
     return 3;
   }
   return 0;

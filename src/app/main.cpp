@@ -10,6 +10,7 @@
 
 #include "CampaignCommand.h"
 #include "DetectCommand.h"
+#include "InsertionCampaignCommand.h"
 #include "RenderCommand.h"
 #include "ScanCommand.h"
 #include "ServoCommand.h"
@@ -23,6 +24,7 @@ int main(int argc, char **argv)
   p2pvs::addRenderCommand(app);
   p2pvs::addDetectCommand(app);
   p2pvs::addScanCommand(app);
+  p2pvs::addInsertionCampaignCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError &e) {
