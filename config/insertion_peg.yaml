@@ -48,6 +48,6 @@ insertion:
   contact: {modulus: 2.0e10, dissipation: 1.0, mu_static: 0.3, mu_dynamic: 0.3, transition_velocity: 0.001}
   wrist:                       # an RCC: soft in tilt and across, its centre at the tip
     stiffness: [1000, 1000, 1000, 20000, 20000, 20000]   # N m/rad, N/m
-    damping: [5, 5, 5, 200, 200, 200]
+    damping: [5, 5, 0.3, 200, 200, 200]     # about the axis: c/I must stay under ~2.5/step for RK3
     centre_from_tip: 0.0
   integrator: {method: rk3, step: 0.0001}

@@ -222,14 +222,20 @@ InsertionSummary InsertionPhase::run(double t0, const std::optional<vpHomogeneou
       onCycle(rec, ic);
   };
 
+  std::string rigFailure;
   auto readPhysics = [&]() {
-    const TipInHole p = tipInHole(c.wMh.inverse() * m.trueWMt());
-    ic.depth = p.depth;
-    ic.lateral = p.lateral;
-    ic.tilt = p.tilt;
     ic.simulated = m.rig != nullptr;
-    ic.wrench = m.rig ? m.rig->wristWrench() : WristWrench{};
-    ic.contact = m.rig ? m.rig->contact() : ContactReport{};
+    try {
+      const TipInHole p = tipInHole(c.wMh.inverse() * m.trueWMt());
+      ic.depth = p.depth;
+      ic.lateral = p.lateral;
+      ic.tilt = p.tilt;
+      ic.wrench = m.rig ? m.rig->wristWrench() : WristWrench{};
+      ic.contact = m.rig ? m.rig->contact() : ContactReport{};
+    } catch (const std::exception &e) {
+      // A diverged integration leaves a state Simbody refuses to realize: end the phase, say why.
+      rigFailure = std::string("contact simulation failed: ") + e.what();
+    }
   };
 
   // --- Where the controller believes the hole is, in its own world (its odometry) ---
@@ -280,7 +286,6 @@ InsertionSummary InsertionPhase::run(double t0, const std::optional<vpHomogeneou
 
   const double phaseStart = t;
   ic.stage = InsertionStage::approach;
-  std::string rigFailure;
   auto stepRobot = [&](const vpColVector &twist) {
     const RobotStepReport r = m.robot.step(twist, tau);
     rec.robotMessage = r.ok ? std::string() : r.reason;

@@ -92,6 +92,10 @@ struct InsertionSpec {
     InsertionPhysics p;
     p.integrator.method = ContactIntegrator::rungeKutta3;
     p.integrator.step = 1e-4;
+    // The roll damping over the tool's small axial inertia is a real eigenvalue -c/I (5 / 3e-4 = -16000 1/s for
+    // the peg, -50000 for a 0.5 kg tube) that fixed-step RK3 integrates stably only while its step times it stays
+    // above about -2.5: 0.3 N m s/rad keeps it near 1000 1/s, about a third of critical damping.
+    p.wrist.damping[2] = 0.3;
     return p;
   }
 };
