@@ -8,9 +8,11 @@
 #include <visp3/core/vpMath.h>
 
 #include <p2pvs/config/ServoConfig.h>
+#include <p2pvs/loop/InsertionPhase.h>
 #include <p2pvs/loop/Rig.h>
 #include <p2pvs/loop/ServoLoop.h>
 
+#include "InsertionReport.h"
 #include "Plots.h"
 #include "RsiJson.h"
 #include "ServoLog.h"
@@ -71,16 +73,23 @@ int runServoCommand(const ServoOptions &o)
   }
   ServoSummary summary;
   std::optional<KukaRsiReport> rsiReport;
+  std::optional<InsertionSummary> insertion;
   {
-    ServoLog log((std::filesystem::path(o.out) / "log.csv").string(), rig.logColumns);
-    ServoLoop loop(config, *rig.robot, *rig.sensor);
+    // With an insertion phase, log.csv carries its columns too (zero during the servo).
+    std::vector<std::string> columns = rig.logColumns;
+    if (config.insertion)
+      for (const std::string &col : insertionLogColumns())
+        columns.push_back(col);
+    ServoLog log((std::filesystem::path(o.out) / "log.csv").string(), columns);
     std::vector<double> extra;
-    summary = loop.run([&](const CycleRecord &r) {
+    auto observe = [&](const CycleRecord &r, const InsertionCycle *ic) {
       if (rig.joints)
         rig.joints->observe();
       extra.clear();
       if (rig.logValues)
         rig.logValues(extra);
+      if (config.insertion)
+        appendInsertionLogValues(ic ? *ic : InsertionCycle{}, extra);
       log.write(r, extra);
       if (video && rig.depth) {
         const DepthView d = rig.depth();
@@ -88,7 +97,12 @@ int runServoCommand(const ServoOptions &o)
       } else if (video) {
         video->observe(r);
       }
-    });
+    };
+    const RunWithInsertion run = runServoAndInsertion(
+        config, *rig.robot, *rig.sensor, rig.believedWMt, [&](const CycleRecord &r) { observe(r, nullptr); },
+        [&](const CycleRecord &r, const InsertionCycle &ic) { observe(r, &ic); });
+    summary = run.servo;
+    insertion = run.insertion;
     if (rig.rsiReport) {
       rsiReport = rig.rsiReport();
       // Done with the link: the robot answers the telegram still pending with zero, so that a controller holding
@@ -104,7 +118,11 @@ int runServoCommand(const ServoOptions &o)
   writeSummaryJson(summaryPath, summary, config, joints, cameraCounters);
   if (rsiReport)
     addToJsonFile(summaryPath, "rsi", kukaRsiReportJson(*rsiReport));
+  if (insertion)
+    addInsertionToSummary(summaryPath, *insertion);
   printSummary(summary, config);
+  if (insertion)
+    std::cout << describe(*insertion) << "\n";
   if (!cameraCounters.empty()) {
     std::cout << "  " << cameraName(config.camera) << ":";
     for (const auto &[name, value] : cameraCounters)
@@ -129,6 +147,10 @@ int runServoCommand(const ServoOptions &o)
     std::cout << describe(video->finish()) << "\n";
   if (!o.noPlots && runPlotScript("plot_servo.py", o.out) != 0) {
     std::cerr << "error: the plots could not be made (scripts/plot_servo.py with /usr/bin/python3 and matplotlib)\n";
+    return 3;
+  }
+  if (!o.noPlots && insertion && runPlotScript("plot_insertion.py", o.out) != 0) {
+    std::cerr << "error: the insertion plot could not be made (scripts/plot_insertion.py)\n";
     return 3;
   }
   // On a real robot a run that ended early (link lost, cap, Ctrl-C) is an error a script must see.

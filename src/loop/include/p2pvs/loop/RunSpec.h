@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <variant>
 
@@ -10,9 +11,11 @@
 #include <p2pvs/features/PointToPlaneServo.h>
 #include <p2pvs/sim/CameraModel.h>
 #include <p2pvs/sim/D435.h>
+#include <p2pvs/sim/Kr120ModelError.h>
 #include <p2pvs/sim/Kr120Params.h>
 #include <p2pvs/sim/Scene.h>
 
+#include <p2pvs/loop/InsertionSpec.h>
 #include <p2pvs/loop/MeasurementTracker.h>
 #include <p2pvs/rsi/RsiEndpoint.h>
 
@@ -34,6 +37,9 @@ struct KinematicSpec {
 //! `robot: kr120`: the Simbody KUKA KR120 R2500 pro through its joint servo (docs/kr120.md).
 struct Kr120Spec {
   Kr120Params params; //!< read once, when the config is loaded
+  //! How the simulated arm differs from the nominal model its controller keeps (`robot.model_error`; all zero:
+  //! none). Magnitudes and their sources: docs/insertion.md#model-error-of-the-simulated-kr120.
+  Kr120ModelError modelError;
 };
 
 /*!
@@ -131,6 +137,8 @@ struct RunSpec {
   RobotSpec robot = KinematicSpec{};     //!< what executes the tool twist
   CameraSpec camera = IdealCameraSpec{}; //!< what measures the hole
   Scene scene; //!< the wall, its hole(s) and clutter around wMh (for the d435 camera and the video)
+  //! The insertion phase after convergence (`insertion:`); empty: the run ends at the stand-off.
+  std::optional<InsertionSpec> insertion;
 };
 
 //! The names the config and the logs use for the alternatives: "kinematic", "kr120" or "kuka_rsi".
