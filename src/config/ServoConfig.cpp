@@ -210,6 +210,10 @@ ServoConfigFile loadServoConfig(const ConfigNode &root)
   c.measurement = readMeasurement(root.childOrEmpty("measurement"), c.camera);
   c.scene = loadScene(root.childOrEmpty("scene"), c.wMh);
   c.insertion = readInsertion(root, c.vMax);
+  // The insertion phase simulates the contact with the wall: on a real robot the wall is real.
+  if (c.insertion && kukaRsiOf(c))
+    root.fail("insertion", "no insertion section with robot kuka_rsi (the phase simulates the contact; on a real "
+                           "cell the KRL program inserts)");
   f.campaign = readCampaign(root, c);
   root.finish();
   return f;

@@ -90,3 +90,16 @@ TEST(CliConfig, ACampaignRefusesTheKukaRsiRobotBeforeAnyRun)
   EXPECT_NE(r.output.find("kuka_rsi"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d / "out" / "runs.csv")) << "a run started";
 }
+
+TEST(CliConfig, AnInsertionSectionWithTheKukaRsiRobotIsRefused)
+{
+  // The insertion phase simulates the contact with the wall; on a real cell the wall is real.
+  const fs::path d = p2pvs::test::tempDir("test_cli_config", "insertion_rsi");
+  const fs::path cfg = d / "servo_rsi_insertion.yaml";
+  std::ofstream(cfg) << readText("config/rsi/servo_rsi.yaml") << "\ninsertion:\n  strategy: feed\n";
+  const p2pvs::test::CliRun r = p2pvs::test::runP2pvs("servo " + cfg.string() + " --no-plots --out " +
+                                                      (d / "out").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("'insertion'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(cfg.string()), std::string::npos) << r.output;
+}
