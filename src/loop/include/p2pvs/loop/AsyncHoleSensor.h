@@ -21,12 +21,16 @@ namespace p2pvs
 class AsyncHoleSensor : public HoleSensor
 {
 public:
+  //! Takes the sensor whose measure() the vision thread calls, and starts that thread.
   explicit AsyncHoleSensor(std::unique_ptr<HoleSensor> inner);
   ~AsyncHoleSensor() override;
   AsyncHoleSensor(const AsyncHoleSensor &) = delete;
   AsyncHoleSensor &operator=(const AsyncHoleSensor &) = delete;
 
+  //! Hands the camera pose to the vision thread when it is idle, and returns at once with the latest finished
+  //! measurement.
   HoleMeasurement measure(const vpHomogeneousMatrix &wMc, double t) override;
+  //! The inner sensor's name.
   std::string name() const override { return m_name; }
   //! Measurements the vision thread finished.
   long finished() const;

@@ -26,7 +26,7 @@ vpColVector cartesianTwistTo(const vpHomogeneousMatrix &wMt, const vpHomogeneous
 struct FeedForwardResult {
   bool reached = false; //!< the believed pose came within the tolerances
   double time = 0;      //!< s of simulated time it took
-  int cycles = 0;
+  int cycles = 0;       //!< control cycles it took
 };
 
 /*!

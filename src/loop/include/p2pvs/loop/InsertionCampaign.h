@@ -23,7 +23,7 @@ struct InsertionCase {
   double tilt = 0;         //!< rad
   double chamfer = -1;     //!< m, 45 degree chamfer width = depth; negative: the config's
   double speed = -1;       //!< m/s, insert_speed; negative: the config's
-  InsertionStrategy strategy = FeedStrategy{};
+  InsertionStrategy strategy = FeedStrategy{}; //!< the strategy of this case
 };
 
 /*!
@@ -41,8 +41,8 @@ std::vector<InsertionSummary> runInsertionCases(const RunSpec &base, const std::
 
 //! One seeded run of the whole chain (the config's robot, camera and model error; the campaign's start drawn for it).
 struct ChainRun {
-  CampaignRow servo;
-  InsertionSummary insertion;
+  CampaignRow servo;          //!< the servo's row, as a servo campaign writes it
+  InsertionSummary insertion; //!< the insertion phase that followed
 };
 
 //! Runs [first, last) of the config's campaign through the servo and then its insertion phase.

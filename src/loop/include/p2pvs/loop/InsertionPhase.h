@@ -34,7 +34,7 @@ const char *toString(InsertionStage stage);
 
 //! One cycle of the insertion phase beside the loop's CycleRecord: the insertion columns of log.csv.
 struct InsertionCycle {
-  InsertionStage stage = InsertionStage::servo;
+  InsertionStage stage = InsertionStage::servo; //!< where the phase is at this cycle
   double depthEstimated = 0; //!< m, the tip below the mouth as the controller believes
   double depth = 0;          //!< m, the same, true
   double lateral = 0;        //!< m, true distance of the tip's centre from the bore's axis
@@ -52,7 +52,7 @@ int contactStateBits(const ContactReport &contact);
 
 //! summary.json's `insertion` section.
 struct InsertionSummary {
-  InsertionOutcome outcome = InsertionOutcome::notStarted;
+  InsertionOutcome outcome = InsertionOutcome::notStarted; //!< how the phase ended
   std::string strategy;              //!< strategyName()
   std::string approach;              //!< toString(InsertionApproach)
   std::string stopReason;            //!< what ended the phase
@@ -104,8 +104,8 @@ private:
 
 //! The strategy and phase outcome of a whole run: the servo, then (when the spec has one) the insertion.
 struct RunWithInsertion {
-  ServoSummary servo;
-  std::optional<InsertionSummary> insertion;
+  ServoSummary servo;                        //!< the servo's summary (status skipped with a feed-forward approach)
+  std::optional<InsertionSummary> insertion; //!< the insertion phase, when the spec has one
 };
 
 //! Runs the servo (skipped under the feed_forward approach) and then the spec's insertion phase, if any.

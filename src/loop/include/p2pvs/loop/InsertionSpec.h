@@ -12,7 +12,7 @@ namespace p2pvs
   \file InsertionSpec.h
   The typed description of the insertion phase that follows the servo's convergence (the `insertion:` section of a
   servo config, read in src/config). Units: metres, radians, seconds, newtons. Every default is written once, here.
-  The strategies and their laws are described in docs/insertion.md#the-insertion-phase.
+  The strategies and their laws are described in docs/insertion.md, section "The insertion phase".
 */
 
 //! `feed`: straight along the last estimated hole axis, position controlled.
@@ -66,8 +66,8 @@ enum class InsertionOutcome {
 
 //! Everything the insertion phase needs, complete and checked before the run.
 struct InsertionSpec {
-  InsertionStrategy strategy = FeedStrategy{};
-  InsertionApproach approach = InsertionApproach::servo;
+  InsertionStrategy strategy = FeedStrategy{};           //!< how the tool goes in, with its own parameters
+  InsertionApproach approach = InsertionApproach::servo; //!< how the tool reaches the stand-off
   //! The tool, the wrist, the bore and the contact; the tool's frame is the servo's tool frame t (its tip).
   InsertionPhysics physics = defaultPhysics();
   double depth = 0.03;           //!< m, target depth of the tip below the mouth

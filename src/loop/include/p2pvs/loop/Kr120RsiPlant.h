@@ -20,10 +20,15 @@ class Kr120RsiPlant : public rsi::RsiPlant
 public:
   //! Takes the robot at rest; its tool pose now is the pose at RSI_ON.
   explicit Kr120RsiPlant(std::unique_ptr<Kr120Robot> robot);
+  //! The tool pose at RSI_ON.
   rsi::RigidTransform initialPose() const override { return m_initial; }
+  //! Moves the arm's set-point to the commanded pose and integrates its joint servo for dt.
   void step(const rsi::RigidTransform &commanded, double dt) override;
+  //! The measured tool pose (the controller's RIst).
   rsi::RigidTransform measuredPose() const override;
+  //! The measured axes A1..A6 in degrees (the controller's AIPos).
   bool axes(std::array<double, 6> &degrees) const override;
+  //! The arm behind the plant.
   const Kr120Robot &robot() const { return *m_robot; }
 
 private:

@@ -17,7 +17,7 @@ namespace p2pvs
 
 //! What the RSI robot did over a run, beside the endpoint's link statistics.
 struct KukaRsiReport {
-  rsi::LinkStatistics link;
+  rsi::LinkStatistics link;         //!< the endpoint's statistics: telegrams, latency, late replies, rejections
   rsi::RealtimeResult realtime;     //!< what could be applied of SCHED_FIFO and CPU pinning
   std::uint64_t cycles = 0;         //!< corrections sent by step()
   std::uint64_t scaled = 0;         //!< twists over v_max or w_max, scaled down
@@ -59,16 +59,24 @@ public:
   //! A flag (set by a signal handler) that makes the robot send zeros until the controller stops.
   void setStopRequest(const std::atomic<bool> *stop) { m_stopRequest = stop; }
 
+  //! Waits for the next telegram, answers it with the twist as this cycle's RKorr (limited), reads RIst.
   RobotStepReport step(const vpColVector &toolTwist, double tau) override;
+  //! The tool pose from the last RIst.
   vpHomogeneousMatrix wMt() const override { return m_wMt; }
+  //! The tool twist from the last two RIst.
   vpColVector measuredToolTwist() const override { return m_measuredTwist; }
+  //! "kuka_rsi".
   std::string name() const override { return "kuka_rsi"; }
+  //! Why the run must end (link_lost, correction_cap, period_mismatch, interrupted), or empty.
   std::string endRun() const override { return m_report.endStatus; }
 
+  //! What the robot did so far, with the link statistics.
   KukaRsiReport report() const;
   //! The RKorr sent last (mm, degrees) and the IPOC it answered.
   const rsi::XyzAbc &lastCorrection() const { return m_lastRkorr; }
+  //! The IPOC of the telegram answered last.
   std::uint64_t lastIpoc() const { return m_lastIpoc; }
+  //! The UDP port this side listens on.
   std::uint16_t localPort() const { return m_endpoint->localPort(); }
 
 private:

@@ -30,6 +30,8 @@ public:
   //! Reads `receiver`'s messages (already listening); `latency` in s, at least 0.
   PoseStreamHoleSensor(std::unique_ptr<posestream::PoseStreamReceiver> receiver, double latency);
 
+  //! The newest message as a measurement, stamped at its arrival minus the latency, with the camera pose the loop
+  //! gave nearest that instant (wMc is kept for that).
   HoleMeasurement measure(const vpHomogeneousMatrix &wMc, double t) override;
   //! "pose_stream".
   std::string name() const override { return "pose_stream"; }

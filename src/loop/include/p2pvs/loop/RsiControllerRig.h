@@ -27,7 +27,7 @@ struct RsiControllerSpec {
 
 //! The plant a controller spec names, with the KR120 behind it when there is one.
 struct ControllerPlant {
-  std::shared_ptr<rsi::RsiPlant> plant;
+  std::shared_ptr<rsi::RsiPlant> plant; //!< what the simulated controller moves
   const Kr120Robot *kr120 = nullptr; //!< the arm, when the scenario's robot is the KR120 (owned by the plant)
 };
 

@@ -38,7 +38,7 @@ struct KinematicSpec {
 struct Kr120Spec {
   Kr120Params params; //!< read once, when the config is loaded
   //! How the simulated arm differs from the nominal model its controller keeps (`robot.model_error`; all zero:
-  //! none). Magnitudes and their sources: docs/insertion.md#model-error-of-the-simulated-kr120.
+  //! none). Magnitudes and their sources: docs/insertion.md, section "Model error of the simulated KR120".
   Kr120ModelError modelError;
 };
 

@@ -32,7 +32,7 @@ StartVisibility startVisibilityFor(const RunSpec &spec);
 
 //! The verdict, with the first reason a start fails.
 struct VisibilityVerdict {
-  bool visible = false;
+  bool visible = false; //!< the start passes every test
   std::string reason; //!< empty when visible
 };
 

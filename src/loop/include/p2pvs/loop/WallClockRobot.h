@@ -18,11 +18,16 @@ namespace p2pvs
 class WallClockRobot : public Robot
 {
 public:
+  //! Wraps a simulated robot.
   explicit WallClockRobot(std::unique_ptr<Robot> robot) : m_robot(std::move(robot)) {}
 
+  //! Steps the wrapped robot, then sleeps until the wall clock has caught up with the simulated time.
   RobotStepReport step(const vpColVector &toolTwist, double tau) override;
+  //! The wrapped robot's tool pose.
   vpHomogeneousMatrix wMt() const override { return m_robot->wMt(); }
+  //! The wrapped robot's tool twist.
   vpColVector measuredToolTwist() const override { return m_robot->measuredToolTwist(); }
+  //! The wrapped robot's name.
   std::string name() const override { return m_robot->name(); }
   //! Steps that ended more than a tenth of a second behind the clock.
   unsigned int stalls() const { return m_stalls; }
