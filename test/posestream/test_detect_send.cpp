@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "DetectCommand.h"
+#include "support/DetectRunner.h"
 #include <p2pvs/config/SceneConfig.h>
 #include <p2pvs/loop/KukaPose.h>
 #include <p2pvs/posestream/PoseStreamReceiver.h>
@@ -18,36 +19,7 @@
 #include <p2pvs/sim/SimulatedD435.h>
 
 using namespace p2pvs;
-
-namespace
-{
-
-//! Runs `p2pvs detect ARGS...` in-process: its exit code, and what it printed on stdout.
-int runDetect(std::vector<std::string> args, std::string &out)
-{
-  CLI::App app;
-  addDetectCommand(app);
-  args.insert(args.begin(), "detect");
-  std::vector<const char *> argv{"p2pvs"};
-  for (const std::string &a : args)
-    argv.push_back(a.c_str());
-  std::ostringstream captured;
-  std::streambuf *old = std::cout.rdbuf(captured.rdbuf());
-  int code = 0;
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (const CLI::RuntimeError &e) {
-    code = e.get_exit_code();
-  } catch (...) {
-    std::cout.rdbuf(old);
-    throw;
-  }
-  std::cout.rdbuf(old);
-  out = captured.str();
-  return code;
-}
-
-} // namespace
+using p2pvs::test::runDetect;
 
 TEST(DetectSend, ARecordedSequenceBecomesAPoseStream)
 {
