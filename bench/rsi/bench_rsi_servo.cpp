@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Receive-to-reply latency of `p2pvs servo`'s loop on a KUKA's clock (robot kuka_rsi), against the simulated
 // controller over loopback in real time (4 ms), with the ideal camera and with the D435 (render and detection on the
-// vision thread). Baseline in the same run, back to back: the bare endpoint answering a zero correction.
+// vision thread). Two baselines in the same run, back to back: the machine's own wake-up latency (a thread that only
+// sleeps to the next 4 ms tick, as cyclictest measures it: no program on this machine can answer sooner than its
+// thread is woken), and the bare endpoint answering a zero correction.
 //
 //   bench_rsi_servo [--cycles N] [--config config/rsi/servo_rsi.yaml] [--skip-d435] [--fifo PRIORITY]
 //
@@ -9,9 +11,11 @@
 // --fifo gives the controller's clock thread and the servo's loop thread SCHED_FIFO (the vision thread keeps the
 // normal scheduler), where permitted. The period check is off: the bench reports the period instead.
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -21,6 +25,8 @@
 #include <p2pvs/loop/Rig.h>
 #include <p2pvs/loop/RsiPose.h>
 #include <p2pvs/loop/ServoLoop.h>
+#include <p2pvs/rsi/DurationHistogram.h>
+#include <p2pvs/rsi/Realtime.h>
 #include <p2pvs/rsi/SimulatedController.h>
 
 using namespace p2pvs;
@@ -100,6 +106,31 @@ rsi::LinkStatistics runServo(RunSpec spec, std::uint64_t cycles)
   return r.link;
 }
 
+//! How late a thread wakes from an absolute sleep to each tick of the period: the scheduler's own share.
+rsi::DurationSummary runTimerAlone(double period, std::uint64_t cycles)
+{
+  rsi::DurationHistogram late;
+  std::thread sleeper([&]() {
+    rsi::applyRealtime({g_fifo, -1});
+    const long step = std::lround(period * 1e9);
+    timespec next{};
+    clock_gettime(CLOCK_MONOTONIC, &next);
+    for (std::uint64_t i = 0; i < cycles; ++i) {
+      next.tv_nsec += step;
+      while (next.tv_nsec >= 1000000000L) {
+        next.tv_nsec -= 1000000000L;
+        ++next.tv_sec;
+      }
+      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+      timespec now{};
+      clock_gettime(CLOCK_MONOTONIC, &now);
+      late.add(static_cast<double>(now.tv_sec - next.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec - next.tv_nsec));
+    }
+  });
+  sleeper.join();
+  return late.summary();
+}
+
 //! The endpoint alone with a zero correction, against the same controller: the kernel's and the loopback's share.
 rsi::LinkStatistics runBareEndpoint(const RunSpec &spec, std::uint64_t cycles)
 {
@@ -152,6 +183,11 @@ int main(int argc, char **argv)
   }
   std::printf("bench_rsi_servo: %llu cycles of %.1f ms per case, real time, SCHED_FIFO %d; load average before: %s\n",
               static_cast<unsigned long long>(cycles), 1000 * spec.tau, g_fifo, loadAverage().c_str());
+
+  const rsi::DurationSummary floor = runTimerAlone(spec.tau, cycles);
+  std::printf("baseline, the machine: a thread woken every %.1f ms and doing nothing else; load %s\n", 1000 * spec.tau,
+              loadAverage().c_str());
+  printSummary("wake-up later than the tick", floor);
 
   const rsi::LinkStatistics bare = runBareEndpoint(spec, cycles);
   std::printf("baseline, the endpoint alone (zero correction); load %s\n", loadAverage().c_str());
