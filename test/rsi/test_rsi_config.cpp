@@ -5,6 +5,7 @@
 
 #include <fstream>
 #include <string>
+#include <variant>
 
 #include <p2pvs/config/RsiConfig.h>
 #include <p2pvs/config/ServoConfig.h>
@@ -46,6 +47,35 @@ TEST(RsiConfig, TheShippedServoConfigIsAKukaRsiRobotOnTheServosPeriod)
   EXPECT_EQ(spec.initialCMh, paper.initialCMh);
   EXPECT_EQ(spec.desiredCMh, paper.desiredCMh);
   EXPECT_EQ(spec.wMh, paper.wMh);
+}
+
+TEST(RsiConfig, TheShippedCellConfigIsAKukaOverRsiFedByAPoseStream)
+{
+  // config/rsi/servo_rsi_pose_stream.yaml: both halves of a real cell outside p2pvs.
+  const RunSpec spec = loadRunSpecFile("config/rsi/servo_rsi_pose_stream.yaml");
+  const KukaRsiSpec *k = kukaRsiOf(spec);
+  ASSERT_NE(k, nullptr);
+  const auto *stream = std::get_if<PoseStreamCameraSpec>(&spec.camera);
+  ASSERT_NE(stream, nullptr);
+  // The robot listens where the shipped ETHERNET object sends, on the controller's clock, under SCHED_FIFO.
+  const std::string ethernet = readFile("config/rsi/p2pvs_rsi_ethernet.xml");
+  EXPECT_NE(ethernet.find("<PORT>" + std::to_string(k->endpoint.listen.port) + "</PORT>"), std::string::npos);
+  EXPECT_NE(ethernet.find("<SENTYPE>" + k->endpoint.sensorType + "</SENTYPE>"), std::string::npos);
+  EXPECT_EQ(k->endpoint.listen.host, "0.0.0.0");
+  EXPECT_NE(k->endpoint.controller.host, "127.0.0.1"); // a controller on the RSI network, not this PC
+  EXPECT_DOUBLE_EQ(k->endpoint.cyclePeriod, spec.tau);
+  EXPECT_GT(k->endpoint.realtime.fifoPriority, 0);
+  // The localiser: another machine, on a port of its own (not the RSI port).
+  EXPECT_NE(stream->sender, "127.0.0.1");
+  EXPECT_NE(stream->port, k->endpoint.listen.port);
+  EXPECT_EQ(stream->bind, "0.0.0.0");
+  EXPECT_EQ(spec.measurement.filter, MeasurementFilter::None);
+  // A 30 Hz stream may lose a message without the servo stopping.
+  EXPECT_GT(spec.measurement.maxAge, 2.0 / 30);
+  // The task is the paper's: the same goal and tool.
+  const RunSpec paper = loadRunSpecFile("config/paper_experiment.yaml");
+  EXPECT_EQ(spec.desiredCMh, paper.desiredCMh);
+  EXPECT_EQ(spec.cMt, paper.cMt);
 }
 
 TEST(RsiConfig, BadRobotValuesAreRefusedWithTheirKey)
