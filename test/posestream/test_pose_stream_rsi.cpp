@@ -2,7 +2,7 @@
 // Three processes on loopback: `p2pvs rsi-controller` (the true robot, which also streams its true TCP),
 // posestream_truth_sender (a localiser: cMh from that truth, Gaussian noise, one second lost) and `p2pvs servo` with
 // the shipped cell config, config/rsi/servo_rsi_pose_stream.yaml (robot kuka_rsi, camera pose_stream), its addresses
-// moved to loopback. Behind the controller the kinematic tool. Converges; while no message
+// moved to loopback. Behind the controller the kinematic tool or the Simbody KR120. Converges; while no message
 // comes the corrections ramp to zero and the robot rests; the servo resumes when the stream does; the controller's
 // true final pose is aligned with the hole within bounds drawn from the localiser's noise.
 #include <algorithm>
@@ -208,6 +208,14 @@ TEST(PoseStreamRsi, NoisyStreamFromTheControllersTruthConvergesStopsOnTheGapAndR
   StreamSetup s;
   s.name = "kinematic";
   s.controllerConfig = "config/rsi/controller.yaml";
+  runAndCheck(s);
+}
+
+TEST(PoseStreamRsi, Kr120BehindTheControllerConvergesStopsOnTheGapAndResumes)
+{
+  StreamSetup s;
+  s.name = "kr120";
+  s.controllerConfig = "config/rsi/controller_kr120.yaml";
   runAndCheck(s);
 }
 
