@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // A bounded, seeded fuzz of the pose message parser (built with AddressSanitizer and UBSan): mutated real datagrams
-// never crash it, and whatever it accepts is a message the writer writes back to the same values.
+// never break the contract of PoseMessageProperties.h (the libFuzzer harness fuzz_pose_message checks the same).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "PoseMessageMutator.h"
+#include "PoseMessageProperties.h"
 #include <p2pvs/posestream/PoseMessage.h>
 
 using namespace p2pvs::posestream;
@@ -30,51 +31,6 @@ std::vector<std::string> corpus()
   return seeds;
 }
 
-bool same(const PoseMessage &a, const PoseMessage &b)
-{
-  const bool pose = !a.found || (a.x == b.x && a.y == b.y && a.z == b.z && a.a == b.a && a.b == b.b && a.c == b.c);
-  return a.t == b.t && a.seq == b.seq && a.found == b.found && pose;
-}
-
-//! What an accepted message must satisfy; `why` says which property failed.
-bool propertiesHold(const std::string &input, std::string &why)
-{
-  const PoseMessageParse p = parsePoseMessage(input);
-  if (!p.ok())
-    return true;
-  const PoseMessage &m = p.message;
-  if (input.size() > kMaxPoseMessageSize) {
-    why = "an oversized input was accepted";
-    return false;
-  }
-  for (const double v : {m.x, m.y, m.z})
-    if (!std::isfinite(v) || std::fabs(v) > kMaxTranslationMm) {
-      why = "a translation not finite or out of bounds";
-      return false;
-    }
-  for (const double v : {m.a, m.b, m.c})
-    if (!std::isfinite(v) || std::fabs(v) > kMaxAngleDeg) {
-      why = "an angle not finite or out of bounds";
-      return false;
-    }
-  if (!std::isfinite(m.t) || m.seq > kMaxSeq) {
-    why = "t not finite or seq out of bounds";
-    return false;
-  }
-  PoseMessageBuffer buffer;
-  const std::size_t n = writePoseMessage(m, buffer);
-  if (n == 0) {
-    why = "the writer refuses an accepted message";
-    return false;
-  }
-  const PoseMessageParse again = parsePoseMessage(std::string_view(buffer.data(), n));
-  if (!again.ok() || !same(again.message, m)) {
-    why = "the written message does not read back the same";
-    return false;
-  }
-  return true;
-}
-
 } // namespace
 
 TEST(PoseMessageFuzz, SeedsAreValidMessages)
@@ -93,7 +49,7 @@ TEST(PoseMessageFuzz, MutatedMessagesNeverBreakTheProperties)
   for (int i = 0; i < runs; ++i) {
     const std::string s = mutator.next();
     std::string why;
-    ASSERT_TRUE(propertiesHold(s, why)) << why << " in run " << i << ":\n" << s;
+    ASSERT_TRUE(test::poseMessagePropertiesHold(s, why)) << why << " in run " << i << ":\n" << s;
     accepted += parsePoseMessage(s).ok() ? 1 : 0;
     oversized += s.size() > kMaxPoseMessageSize ? 1 : 0;
   }
@@ -102,4 +58,57 @@ TEST(PoseMessageFuzz, MutatedMessagesNeverBreakTheProperties)
   EXPECT_LT(accepted, runs / 2);
   EXPECT_GT(oversized, 0);
   std::cout << accepted << " of " << runs << " mutants accepted, " << oversized << " oversized" << std::endl;
+}
+
+TEST(PoseMessageFuzz, TheSecondScannerFindsTheMembersAsWritten)
+{
+  // The properties' own scanner, on a message with escapes, blanks and an unknown key.
+  test::RawMembers m;
+  ASSERT_TRUE(test::splitMembers(" {\"t\" : 1.5e0,\"note\":\"a \\\"q\\\" }\" , \"found\":false,\"seq\":3}\n", m));
+  ASSERT_EQ(m.size(), 4u);
+  EXPECT_EQ(m[0].first, "t");
+  EXPECT_EQ(m[0].second, "1.5e0");
+  EXPECT_EQ(m[1].first, "note");
+  EXPECT_EQ(m[1].second, "\"a \\\"q\\\" }\"");
+  EXPECT_EQ(m[2].second, "false");
+  EXPECT_EQ(m[3].second, "3");
+  test::RawMembers none;
+  EXPECT_FALSE(test::splitMembers("{\"t\":1", none));
+  EXPECT_FALSE(test::splitMembers("{\"t\":1} x", none));
+  // Every seed keeps the contract; an acceptance the contract forbids is caught.
+  std::string why;
+  for (const std::string &s : corpus())
+    EXPECT_TRUE(test::poseMessagePropertiesHold(s, why)) << why << ": " << s;
+  const std::string good = "{\"t\":2.5,\"seq\":4,\"found\":true,\"x\":1,\"y\":2,\"z\":3,\"a\":4,\"b\":5,\"c\":6}";
+  const PoseMessage read = parsePoseMessage(good).message;
+  ASSERT_TRUE(test::acceptedMessageHolds(good, read, why)) << why;
+  PoseMessage wrong = read;
+  wrong.z = 3.0000000000000004; // not the number written
+  EXPECT_FALSE(test::acceptedMessageHolds(good, wrong, why));
+  wrong = read;
+  wrong.seq = 5;
+  EXPECT_FALSE(test::acceptedMessageHolds(good, wrong, why));
+  wrong = read;
+  wrong.found = false;
+  EXPECT_FALSE(test::acceptedMessageHolds(good, wrong, why));
+  const auto without = [&](const std::string &key) {
+    std::string s = good;
+    const std::size_t at = s.find("\"" + key + "\":");
+    s.erase(at, s.find_first_of(",}", at) + 1 - at);
+    if (s[s.size() - 1] != '}') // the last member went with its brace
+      s.back() = '}';
+    return s;
+  };
+  for (const char *key : {"t", "seq", "found", "x", "c"}) {
+    const std::string s = without(key);
+    EXPECT_FALSE(parsePoseMessage(s).ok()) << s;
+    EXPECT_FALSE(test::acceptedMessageHolds(s, read, why)) << s;
+  }
+  const std::string infinite = "{\"t\":1e999,\"seq\":4,\"found\":false}";
+  PoseMessage inf;
+  inf.t = HUGE_VAL;
+  inf.seq = 4;
+  EXPECT_FALSE(parsePoseMessage(infinite).ok());
+  EXPECT_FALSE(test::acceptedMessageHolds(infinite, inf, why));
+  EXPECT_FALSE(test::acceptedMessageHolds(good + good, read, why)); // two objects
 }
