@@ -132,8 +132,8 @@ Stages runOnce(p2pvs::RunSpec c, bool withVideo)
   std::unique_ptr<p2pvs::VideoRecorder> video;
   const std::string videoPath = (std::filesystem::temp_directory_path() / "p2pvs_bench_full_loop.mp4").string();
   if (withVideo) {
+    // As p2pvs servo --video: the sensor renders its search window, the recorder the rest of the depth panel.
     video = p2pvs::makeServoVideo({videoPath, "1280x720"}, "", c, rig);
-    d435->setCoverage(p2pvs::D435Coverage::WholeImage); // the video shows the whole depth frame
   }
   p2pvs::ServoLoop loop(c, timedRobot, timedSensor);
   Stages s;
@@ -201,7 +201,10 @@ void print(const char *what, const Stages &s)
               << v.composeMs << " ms (outside view " << v.outsideMs << ", depth panel " << v.cameraMs
               << ", plots and text " << drawing << "), encode " << v.encodeMs
               << " ms on the encoder's thread, the loop waited " << v.encodeWaitMs
-              << " ms for the encoder; video stage per frame " << 1000 * s.video / v.frames << " ms\n";
+              << " ms for the encoder; video stage per frame " << 1000 * s.video / v.frames
+              << " ms; depth panel's own D435 "
+              << "frame rendered " << v.panelRenders << " times, taken again " << v.panelReuses
+              << " times (camera still)\n";
   }
 }
 

@@ -57,8 +57,6 @@ int runServoCommand(const ServoOptions &o)
   std::filesystem::create_directories(o.out);
   Rig rig = makeRig(config);
   std::unique_ptr<VideoRecorder> video = makeServoVideo(o.video, o.out, config, rig);
-  if (video && rig.setCoverage) // the video shows the whole depth frame, not the detector's window of it
-    rig.setCoverage(D435Coverage::WholeImage);
   if (rig.setStopRequest) // Ctrl-C: zero corrections until the controller stops
     rig.setStopRequest(&installStopSignals());
   if (rig.connect) {

@@ -311,3 +311,89 @@ TEST(VideoOutsideView, ARobotAtRestGivesTheSamePictureAndAMoveIsShown)
   OsmesaRenderer one(both, cam);
   EXPECT_EQ(cv::norm(colourToMat(one.render(wMv, true)), moved, cv::NORM_INF), 0.0);
 }
+
+TEST(VideoFrame, AWindowedD435FrameIsCompletedAsTheWholeFrameShowsIt)
+{
+  // Head-on at 0.6 m: the loop's D435 frame of one instant, its search window alone and the whole image (the same
+  // noise). The panel of the window keeps the loop's pixels there; elsewhere the composer's own D435 frame at the
+  // panel's size reads the whole frame's depths, with noise of the same size in metres and the same invalid bands.
+  RunSpec c = loadRunSpecFile("config/paper_experiment.yaml");
+  c.initialCMh = vpHomogeneousMatrix(0, 0, 0.6, 0, 0, 0);
+  const Rig rig = makeRig(c);
+  const Scene scene = videoScene(c, rig);
+  const CameraModel cam = d435Camera();
+  const D435Settings settings;
+  SimulatedD435 d435(scene, cam, settings);
+  const vpHomogeneousMatrix wMc = c.wMh * c.initialCMh.inverse();
+  D435Capture windowed, whole;
+  const ImageWindow window{300, 140, 240, 190};
+  d435.capture(wMc, CaptureRequest{window, NoiseFrame::Next, false}, windowed);
+  d435.capture(wMc, CaptureRequest{std::nullopt, NoiseFrame::Same, false}, whole);
+  ASSERT_TRUE(windowed.depth.window.has_value());
+
+  FrameComposer composer({1280, 720}, c, scene, vpHomogeneousMatrix(0, 0, -3, 0, 0, 0), cam, "test", &settings);
+  const CycleRecord r = recordAt(c, c.initialCMh, false);
+  VideoFrameInput in;
+  in.record = &r;
+  in.wMc = wMc;
+  in.depthCamera = &cam;
+  in.depth = &whole.depth;
+  const cv::Mat fromWhole = composer.compose(in)(composer.layout().camera).clone();
+  in.depth = &windowed.depth;
+  const cv::Mat fromWindow = composer.compose(in)(composer.layout().camera).clone();
+  const DepthImage &own = composer.panelDepth();
+  ASSERT_EQ(int(own.width), fromWindow.cols);
+  ASSERT_EQ(int(own.height), fromWindow.rows);
+
+  // Panel pixel (x, y) shows the loop's pixel (x / s, y / s) rounded down, as the nearest resize reads it.
+  const double s = double(fromWindow.cols) / cam.width;
+  const auto source = [&](int i) { return static_cast<unsigned int>(std::floor(i / s)); };
+  // Within the window, one pixel in from its edge (the steps look at the neighbours): the loop's own pixels. Below
+  // the caption band.
+  int inside = 0, differ = 0;
+  for (int y = 20; y < fromWindow.rows; ++y)
+    for (int x = 0; x < fromWindow.cols; ++x) {
+      const unsigned int u = source(x), v = source(y);
+      if (u > window.u0 + 1 && u + 2 < window.u1() && v > window.v0 + 1 && v + 2 < window.v1()) {
+        ++inside;
+        differ += fromWindow.at<cv::Vec3b>(y, x) != fromWhole.at<cv::Vec3b>(y, x);
+      }
+    }
+  EXPECT_GT(inside, 10000);
+  EXPECT_EQ(differ, 0);
+
+  // Elsewhere: the same depths within the noise, whose spread in metres is the loop's (the difference of two
+  // independent draws: sqrt(2) sigma), and no depth where the whole frame has none.
+  const double sigma = d435::axialNoise(0.6, cam.intrinsics.get_px(), settings.subpixel, settings.baseline);
+  double sum = 0, sum2 = 0;
+  int compared = 0, far = 0, validity = 0, outside = 0;
+  for (int y = 0; y < fromWindow.rows; ++y)
+    for (int x = 0; x < fromWindow.cols; ++x) {
+      const unsigned int u = source(x), v = source(y);
+      if (u >= window.u0 && u < window.u1() && v >= window.v0 && v < window.v1())
+        continue;
+      ++outside;
+      const int a = own.at(unsigned(x), unsigned(y)), b = whole.depth.at(u, v);
+      if ((a == 0) != (b == 0)) {
+        ++validity;
+        continue;
+      }
+      // The wall at 0.6 m (the bore and the floor are other depths).
+      if (a == 0 || std::abs(b - 600) > 10)
+        continue;
+      const double d = 0.001 * (a - b);
+      ++compared;
+      sum += d;
+      sum2 += d * d;
+      far += std::abs(d) > 6 * sigma + 0.001;
+    }
+  ASSERT_GT(compared, outside / 2) << "the test needs the wall";
+  const double mean = sum / compared, spread = std::sqrt(sum2 / compared - mean * mean);
+  EXPECT_LT(std::abs(mean), 0.2 * sigma + 0.0002);
+  // Millimetre steps add 1/sqrt(6) mm of spread to the difference of two rounded draws.
+  const double want = std::sqrt(2 * sigma * sigma + 0.001 * 0.001 / 6);
+  EXPECT_NEAR(spread, want, 0.15 * want) << "sigma " << sigma;
+  EXPECT_LT(far, compared / 1000);
+  // The left band and the edges of the invalid regions may move by a pixel of the panel.
+  EXPECT_LT(validity, outside / 100);
+}

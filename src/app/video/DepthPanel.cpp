@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "video/DepthPanel.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <numeric>
@@ -83,23 +84,71 @@ void DepthPainter::paint(const DepthImage &depth, cv::Mat &panel)
     for (int x = 0; x < W; ++x)
       dst[x] = src[m_sx[size_t(x)]];
   }
+  colourPass(panel);
+}
+
+void DepthPainter::paint(const DepthImage &base, const DepthImage &detail, cv::Mat &panel)
+{
+  CV_Assert(panel.type() == CV_8UC3 && !panel.empty());
+  CV_Assert(int(base.width) == panel.cols && int(base.height) == panel.rows && base.mm.size() == panel.total());
+  CV_Assert(detail.width > 0 && detail.height > 0 && detail.mm.size() == size_t(detail.width) * detail.height);
+  const int W = panel.cols;
+  resizeMaps(detail.width, detail.height, panel.size());
+  std::copy(base.mm.begin(), base.mm.end(), m_resized.begin());
+  // The maps never decrease: the panel's columns (rows) that read the window's are one run.
+  const ImageWindow w = detail.window ? *detail.window : ImageWindow::all(detail.width, detail.height);
+  const auto first = [](const std::vector<int> &map, unsigned int i) {
+    return static_cast<int>(std::lower_bound(map.begin(), map.end(), static_cast<int>(i)) - map.begin());
+  };
+  const int x0 = first(m_sx, w.u0), x1 = first(m_sx, w.u1()), y0 = first(m_sy, w.v0), y1 = first(m_sy, w.v1());
+  for (int y = y0; y < y1; ++y) {
+    const std::uint16_t *src = detail.mm.data() + size_t(m_sy[size_t(y)]) * detail.width;
+    std::uint16_t *dst = m_resized.data() + size_t(y) * W;
+    for (int x = x0; x < x1; ++x)
+      dst[x] = src[m_sx[size_t(x)]];
+  }
+  colourPass(panel);
+}
+
+namespace
+{
+// Whether each pixel of columns [1, W - 1) of a row is on a step: no reflection, no branch, vector code.
+void stepRow(const std::uint16_t *up, const std::uint16_t *mid, const std::uint16_t *down, int W, std::uint8_t *steps)
+{
+  for (int x = 1; x < W - 1; ++x) {
+    const int gx = (int(up[x + 1]) - int(up[x - 1])) + 2 * (int(mid[x + 1]) - int(mid[x - 1])) +
+                   (int(down[x + 1]) - int(down[x - 1]));
+    const int gy =
+        (int(down[x - 1]) - int(up[x - 1])) + 2 * (int(down[x]) - int(up[x])) + (int(down[x + 1]) - int(up[x + 1]));
+    steps[x] = static_cast<std::uint8_t>(std::abs(gx) + std::abs(gy) > DepthPainter::kStepSum);
+  }
+}
+} // namespace
+
+void DepthPainter::colourPass(cv::Mat &panel)
+{
+  const int W = panel.cols, H = panel.rows;
+  m_steps.resize(size_t(W));
   // Reflected borders (BORDER_REFLECT_101): the row or column before the first is the second; one alone is its own.
   const auto reflect = [](int i, int n) { return n == 1 ? 0 : i < 0 ? 1 : i >= n ? n - 2 : i; };
+  const auto stepAt = [&](const std::uint16_t *up, const std::uint16_t *mid, const std::uint16_t *down, int x) {
+    const int l = reflect(x - 1, W), r = reflect(x + 1, W);
+    const int gx = (up[r] - up[l]) + 2 * (mid[r] - mid[l]) + (down[r] - down[l]);
+    const int gy = (down[l] - up[l]) + 2 * (down[x] - up[x]) + (down[r] - up[r]);
+    return static_cast<std::uint8_t>(std::abs(gx) + std::abs(gy) > kStepSum);
+  };
   for (int y = 0; y < H; ++y) {
     const std::uint16_t *up = m_resized.data() + size_t(reflect(y - 1, H)) * W;
     const std::uint16_t *mid = m_resized.data() + size_t(y) * W;
     const std::uint16_t *down = m_resized.data() + size_t(reflect(y + 1, H)) * W;
+    std::uint8_t *steps = m_steps.data();
+    stepRow(up, mid, down, W, steps);
+    steps[0] = stepAt(up, mid, down, 0);
+    steps[W - 1] = stepAt(up, mid, down, W - 1);
     cv::Vec3b *out = panel.ptr<cv::Vec3b>(y);
     for (int x = 0; x < W; ++x) {
       const std::uint16_t d = mid[x];
-      if (d == 0) {
-        out[x] = kNoDepthColour;
-        continue;
-      }
-      const int l = reflect(x - 1, W), r = reflect(x + 1, W);
-      const int gx = (up[r] - up[l]) + 2 * (mid[r] - mid[l]) + (down[r] - down[l]);
-      const int gy = (down[l] - up[l]) + 2 * (down[x] - up[x]) + (down[r] - up[r]);
-      out[x] = std::abs(gx) + std::abs(gy) > kStepSum ? kDepthStepColour : m_lut[d];
+      out[x] = d == 0 ? kNoDepthColour : steps[x] ? kDepthStepColour : m_lut[d];
     }
   }
 }

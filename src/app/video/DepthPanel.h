@@ -52,6 +52,13 @@ public:
 
   //! Paints `depth` onto `panel` (CV_8UC3, any size; a view into the video frame).
   void paint(const DepthImage &depth, cv::Mat &panel);
+  /*!
+    Paints `base`, a depth image of the panel's own size (the camera's image rendered at the panel's resolution),
+    with `detail`'s pixels laid over it where `detail` was computed (its window: the loop's search window): there
+    the panel reads what paint(detail, panel) would, elsewhere `base` pixel for pixel. The steps are found on the
+    combined picture, as on a resized one.
+  */
+  void paint(const DepthImage &base, const DepthImage &detail, cv::Mat &panel);
   //! The same from metric depth (0 = none), rounded to the millimetre first.
   void paint(const IdealFrame &frame, cv::Mat &panel);
 
@@ -63,12 +70,15 @@ public:
 
 private:
   void resizeMaps(unsigned int srcW, unsigned int srcH, const cv::Size &dst);
+  //! m_resized's pixels in colour (steps darkened) onto the panel.
+  void colourPass(cv::Mat &panel);
 
   std::vector<cv::Vec3b> m_lut; //!< indexed by mm
   std::vector<int> m_sx, m_sy;  //!< source column / row of each panel column / row
   unsigned int m_srcW = 0, m_srcH = 0;
   cv::Size m_dst;
   std::vector<std::uint16_t> m_resized; //!< the depth at the panel's size, mm
+  std::vector<std::uint8_t> m_steps;    //!< a row's step flags
   DepthImage m_rounded;                 //!< an IdealFrame's depth in mm
 };
 

@@ -7,6 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 #include <visp3/core/vpMath.h>
+#include <visp3/core/vpThetaUVector.h>
 
 #include "video/DepthPanel.h"
 #include "video/ThreadCpuClock.h"
@@ -40,6 +41,16 @@ double maxAbs(const vpColVector &v)
   for (unsigned int i = 0; i < v.size(); ++i)
     m = std::max(m, std::abs(v[i]));
   return m;
+}
+
+// Whether the camera at b is where it was at a, to a micrometre and a microradian: a thousandth of a pixel of the
+// panel and a hundredth of a millimetre of depth at most, against the D435's millimetre steps and its noise.
+bool cameraStill(const vpHomogeneousMatrix &a, const vpHomogeneousMatrix &b)
+{
+  const vpHomogeneousMatrix d = a.inverse() * b;
+  const vpThetaUVector tu(d.getRotationMatrix());
+  return d.getTranslationVector().frobeniusNorm() < FrameComposer::kStillTranslation &&
+         std::sqrt(tu.sumSquare()) < FrameComposer::kStillRotation;
 }
 
 // The same camera with its pixel grid scaled by s (pixel centres map to pixel centres).
@@ -78,7 +89,8 @@ std::string fmt(const char *f, double a, double b = 0, double c = 0)
 } // namespace
 
 FrameComposer::FrameComposer(const cv::Size &frameSize, const RunSpec &config, const Scene &scene,
-                             const vpHomogeneousMatrix &wMv, const CameraModel &depthCamera, std::string title)
+                             const vpHomogeneousMatrix &wMv, const CameraModel &depthCamera, std::string title,
+                             const D435Settings *sensor)
     : m_config(config), m_title(std::move(title)), m_scene(scene),
       m_layout(makeVideoLayout(frameSize, cv::Size(int(depthCamera.width), int(depthCamera.height)))),
       m_frame(frameSize, CV_8UC3, cv::Scalar(255, 255, 255)), m_errors("distance errors e", "mm",
@@ -97,6 +109,20 @@ FrameComposer::FrameComposer(const cv::Size &frameSize, const RunSpec &config, c
   m_panelCamera = scaledCamera(depthCamera, double(m_layout.camera.width) / depthCamera.width);
   m_panelCamera.width = static_cast<unsigned int>(m_layout.camera.width);
   m_panelCamera.height = static_cast<unsigned int>(m_layout.camera.height);
+  {
+    // Panel pixel x reads column floor(x / s) of the loop's frame, on average x / s - 1/2: that column's ray.
+    const double s = double(m_layout.camera.width) / depthCamera.width;
+    const vpCameraParameters &K = depthCamera.intrinsics;
+    m_panelD435Camera.width = m_panelCamera.width;
+    m_panelD435Camera.height = m_panelCamera.height;
+    m_panelD435Camera.intrinsics.initPersProjWithoutDistortion(K.get_px() * s, K.get_py() * s, (K.get_u0() + 0.5) * s,
+                                                               (K.get_v0() + 0.5) * s);
+    if (sensor) {
+      // sigma_z = z^2 subpixel / (fx B): with fx scaled by s, the subpixel error scaled by s keeps sigma_z in metres.
+      m_sensor = *sensor;
+      m_sensor->subpixel *= s;
+    }
+  }
   m_feature.setAxisLength(config.axisLength);
   m_feature.setPlanesFromDesiredPose(config.desiredCMh);
   // One colour scale for the whole video: from the sensor's near limit to past the farther of start and goal.
@@ -154,7 +180,24 @@ void FrameComposer::drawCamera(const VideoFrameInput &in)
   const CycleRecord &r = *in.record;
   cv::Mat panel = m_frame(m_layout.camera);
   const CameraModel *cam = nullptr;
-  if (in.depth && in.depthCamera) {
+  if (in.depth && in.depthCamera && in.depth->window && m_sensor) {
+    // The loop rendered its search window only: the rest from the composer's own D435 frame at the panel's size, at
+    // the camera's pose of the frame (a fraction of the whole frame's pixels; the sensor's noise, a new draw).
+    if (!m_panelD435)
+      m_panelD435 = std::make_unique<SimulatedD435>(m_scene, m_panelD435Camera, *m_sensor);
+    if (m_panelRenders > 0 && cameraStill(m_panelPose, in.wMc)) {
+      // The camera has not moved since the kept render (the robot holding, converged): its ideal depth again, with
+      // the next frame's noise.
+      m_panelD435->model().apply(m_panelCapture.ideal, m_panelCapture.depth);
+      ++m_panelReuses;
+    } else {
+      m_panelD435->capture(in.wMc, CaptureRequest{std::nullopt, NoiseFrame::Next, false}, m_panelCapture);
+      m_panelPose = in.wMc;
+      ++m_panelRenders;
+    }
+    m_depthPainter->paint(m_panelCapture.depth, *in.depth, panel);
+    cam = in.depthCamera;
+  } else if (in.depth && in.depthCamera) {
     m_depthPainter->paint(*in.depth, panel);
     cam = in.depthCamera;
   } else {

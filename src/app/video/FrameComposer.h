@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include <p2pvs/features/vpFeaturePointToPlane.h>
 #include <p2pvs/sim/D435.h>
 #include <p2pvs/sim/OsmesaRenderer.h>
+#include <p2pvs/sim/SimulatedD435.h>
 
 #include "video/DepthPanel.h"
 #include "video/OutsideView.h"
@@ -47,10 +49,12 @@ class FrameComposer
 public:
   /*!
     scene: what the outside view shows; wMv: its fixed viewpoint; depthCamera: the camera whose depth is shown (the
-    ideal mode renders it at the panel's size).
+    ideal mode renders it at the panel's size). sensor: the D435 model of the loop's frames, if it has one: a frame
+    the loop rendered on its search window only is completed with the composer's own D435 frame of the scene at
+    the panel's resolution (panelD435Camera(), the same noise in metres), the loop's pixels kept in the window.
   */
   FrameComposer(const cv::Size &frameSize, const RunSpec &config, const Scene &scene, const vpHomogeneousMatrix &wMv,
-                const CameraModel &depthCamera, std::string title);
+                const CameraModel &depthCamera, std::string title, const D435Settings *sensor = nullptr);
   ~FrameComposer();
 
   //! The frame for this input (BGR, frameSize); the reference stays valid until the next call.
@@ -59,6 +63,20 @@ public:
   const VideoLayout &layout() const { return m_layout; }
   //! The camera of the depth panel when the composer renders it itself (panel-sized intrinsics).
   const CameraModel &panelCamera() const { return m_panelCamera; }
+  /*!
+    The camera of the composer's own D435 frames: the panel's size, and its pixel x (y) on the ray of the depth
+    camera's column (row) x (y) times the scale less half a pixel, where on average the panel's nearest resize reads
+    the loop's frame, so that the loop's window sits in the picture without a seam.
+  */
+  const CameraModel &panelD435Camera() const { return m_panelD435Camera; }
+  //! The composer's own D435 frame (panelD435Camera()) of the last windowed frame it completed.
+  const DepthImage &panelDepth() const { return m_panelCapture.depth; }
+  //! How many of those frames were rendered, and how many took the last render's ideal depth again (with new noise)
+  //! because the camera had moved less than kStillTranslation and kStillRotation since.
+  unsigned int panelRenders() const { return m_panelRenders; }
+  unsigned int panelReuses() const { return m_panelReuses; } //!< see panelRenders()
+  static constexpr double kStillTranslation = 1e-6;          //!< m
+  static constexpr double kStillRotation = 1e-6;             //!< rad
   //! What the last frame's overlay was, in the depth image's own pixels, and the scale to the panel's.
   const vpFeaturePointToPlane::Overlay &lastOverlay() const { return m_lastOverlay; }
   double lastOverlayScale() const { return m_lastScale; }
@@ -77,6 +95,12 @@ private:
   CameraModel m_panelCamera;
   std::unique_ptr<OsmesaRenderer> m_cameraRenderer; //!< made on first use: not needed when the loop has frames
   IdealFrame m_cameraFrame;
+  CameraModel m_panelD435Camera;
+  std::optional<D435Settings> m_sensor;       //!< the panel's D435 model (noise scaled to the panel's pixels)
+  std::unique_ptr<SimulatedD435> m_panelD435; //!< made on first use: only for windowed frames
+  D435Capture m_panelCapture;
+  vpHomogeneousMatrix m_panelPose; //!< the camera's pose of the kept render
+  unsigned int m_panelRenders = 0, m_panelReuses = 0;
   std::unique_ptr<DepthPainter> m_depthPainter;
   vpFeaturePointToPlane m_feature;
   vpFeaturePointToPlane::Overlay m_lastOverlay;

@@ -41,9 +41,10 @@ std::unique_ptr<VideoRecorder> makeServoVideo(const VideoCliOptions &o, const st
   const std::filesystem::path f(o.file);
   s.path = (f.is_absolute() ? f : std::filesystem::path(outDir) / f).string();
   s.size = parseVideoSize(o.size);
-  // With a D435 in the loop the video shows its frames, and the scene it renders; else its own view of the default.
+  // With a D435 in the loop the video shows its frames (completed where the loop rendered only its search window),
+  // and the scene it renders; else its own view of the default.
   if (const D435CameraSpec *d435 = d435Of(config))
-    return std::make_unique<VideoRecorder>(s, config, rig, config.scene, d435->d435.camera);
+    return std::make_unique<VideoRecorder>(s, config, rig, config.scene, d435->d435.camera, &d435->d435.settings);
   return std::make_unique<VideoRecorder>(s, config, rig, videoScene(config, rig), d435Camera());
 }
 

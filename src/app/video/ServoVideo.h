@@ -26,8 +26,11 @@ void addVideoOptions(CLI::App &servo, VideoCliOptions &o);
 cv::Size parseVideoSize(const std::string &text);
 
 /*!
-  The run's recorder, or nullptr without --video. A relative file goes into the output folder. The scene is
-  videoScene()'s and the depth panel shows the D435's 848x480 view (camera: ideal has no camera of its own).
+  The run's recorder, or nullptr without --video. A relative file goes into the output folder. With camera: d435
+  the depth panel shows the loop's frames in the scene the loop renders: the detector's search window as the loop
+  rendered it, the rest of the picture from the recorder's own D435 frame at the panel's size (the loop's sensor
+  renders its window only, with or without video). With camera: ideal the scene is videoScene()'s and the panel
+  shows the D435's 848x480 view, rendered without sensor effects.
 */
 std::unique_ptr<VideoRecorder> makeServoVideo(const VideoCliOptions &o, const std::string &outDir,
                                               const RunSpec &config, const Rig &rig);

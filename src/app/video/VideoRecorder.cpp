@@ -63,14 +63,15 @@ vpHomogeneousMatrix videoViewpoint(const RunSpec &config, const Rig &rig, const 
 }
 
 VideoRecorder::VideoRecorder(const VideoSettings &settings, const RunSpec &config, const Rig &rig, const Scene &scene,
-                             const CameraModel &depthCamera)
+                             const CameraModel &depthCamera, const D435Settings *sensor)
     : m_settings(settings), m_config(config), m_rig(rig), m_schedule(settings.fps)
 {
   const VideoLayout layout = makeVideoLayout(settings.size, cv::Size(int(depthCamera.width), int(depthCamera.height)));
   const CameraModel outside = pinholeCamera(static_cast<unsigned int>(layout.outside.width),
                                             static_cast<unsigned int>(layout.outside.height), kOutsideFov);
   const vpHomogeneousMatrix wMv = videoViewpoint(config, rig, scene, outside);
-  m_composer = std::make_unique<FrameComposer>(settings.size, config, scene, wMv, depthCamera, runTitle(config));
+  m_composer =
+      std::make_unique<FrameComposer>(settings.size, config, scene, wMv, depthCamera, runTitle(config), sensor);
   m_encoder = std::make_unique<VideoEncoder>(settings.path, settings.size, settings.fps);
 }
 
@@ -115,6 +116,8 @@ VideoStats VideoRecorder::finish()
   s.composeMs = (t.outside + t.camera + t.drawing) / n;
   s.encodeMs = s.frames > 0 ? m_encoder->encodeMs() / s.frames : 0;
   s.encodeWaitMs = s.frames > 0 ? m_encoder->waitMs() / s.frames : 0;
+  s.panelRenders = m_composer->panelRenders();
+  s.panelReuses = m_composer->panelReuses();
   return s;
 }
 

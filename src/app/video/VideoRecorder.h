@@ -39,6 +39,9 @@ struct VideoStats {
                            //!< the encoder's thread (a wall clock there would count the loop's turns on a shared core;
                            //!< threads the codec starts of its own are not counted); on one core the loop loses it
   double encodeWaitMs = 0; //!< per frame, wall clock: how long the loop was blocked on the encoder (full queue, drain)
+  //! Frames whose depth panel the recorder completed with its own D435 frame (the loop rendered its search window
+  //! only): rendered, and taken again from the last render while the camera was still (FrameComposer::panelRenders).
+  unsigned int panelRenders = 0, panelReuses = 0;
 };
 
 /*!
@@ -52,9 +55,11 @@ public:
   /*!
     rig: its robot is read at every sampled cycle (its links and tool); it must outlive the recorder. depthCamera:
     the camera whose depth the panel shows (with camera: ideal, the D435 of docs/d435.md, rendered by the recorder).
+    sensor: the loop's D435 model, when its frames are given to observe(): those rendered on the detector's search
+    window only are completed by the recorder's own D435 frame at the panel's size (FrameComposer).
   */
   VideoRecorder(const VideoSettings &settings, const RunSpec &config, const Rig &rig, const Scene &scene,
-                const CameraModel &depthCamera);
+                const CameraModel &depthCamera, const D435Settings *sensor = nullptr);
 
   //! One control cycle; depth: the loop's own camera frame of this cycle, if it has one.
   void observe(const CycleRecord &record, const DepthImage *depth = nullptr, const CameraModel *depthCamera = nullptr);
