@@ -195,16 +195,23 @@ void OutsideView::render(const std::vector<Primitive> &extras, cv::Mat &out)
   m_lastCorners = uv;
   m_lastInFront = inFront;
   // Only the robot moves, and it covers a part of the picture: the rest is the kept scene, and the robot is rendered
-  // in the window its corners project to (the renderer's pixels there are those of a whole-frame render).
-  m_backgroundBgr.copyTo(out);
+  // in the window its corners project to (the renderer's pixels there are those of a whole-frame render). The kept
+  // picture gets the scene back where the last robot was, then the robot where it is now.
+  if (m_last.empty()) {
+    m_backgroundBgr.copyTo(m_last);
+  } else if (!m_lastWindow.empty()) {
+    const cv::Rect last(int(m_lastWindow.u0), int(m_lastWindow.v0), int(m_lastWindow.width), int(m_lastWindow.height));
+    m_backgroundBgr(last).copyTo(m_last(last));
+  }
   const ImageWindow win = windowOf(inFront, uv);
+  m_lastWindow = win;
   if (!win.empty()) {
     m_robot.setExtras(extras);
     m_robot.render(m_wMv, win, m_frame, true);
     const float *robotDepth = m_frame.depth.data(), *sceneDepth = m_background.depth.data();
     const std::uint8_t *robot = m_frame.rgb.data();
     for (unsigned int y = win.v0; y < win.v1(); ++y) {
-      std::uint8_t *o = out.ptr<std::uint8_t>(static_cast<int>(y)); // a view into the video frame: not contiguous
+      std::uint8_t *o = m_last.ptr<std::uint8_t>(static_cast<int>(y));
       for (unsigned int x = win.u0; x < win.u1(); ++x) {
         const size_t i = size_t(y) * W + x;
         const float r = robotDepth[i], s = sceneDepth[i];
@@ -216,7 +223,7 @@ void OutsideView::render(const std::vector<Primitive> &extras, cv::Mat &out)
       }
     }
   }
-  out.copyTo(m_last);
+  m_last.copyTo(out); // a view into the video frame: not contiguous
 }
 
 bool OutsideView::project(const vpTranslationVector &wP, cv::Point2d &uv) const

@@ -70,6 +70,7 @@ private:
   cv::Mat m_backgroundBgr; //!< m_background's colour, as the video wants it
   cv::Mat m_last;          //!< the last picture, and the corners it was rendered for
   std::vector<cv::Point2d> m_lastCorners;
+  ImageWindow m_lastWindow; //!< where m_last holds the robot's pixels; the scene's everywhere else
   bool m_lastInFront = false;
   unsigned int m_reused = 0;
 };
