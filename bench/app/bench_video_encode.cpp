@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -39,9 +41,17 @@ int main(int argc, char **argv)
   const cv::Size size = frames.front().size();
   std::cout << frames.size() << " frames of " << size.width << "x" << size.height << " from " << argv[1] << "\n";
   const std::string out = (std::filesystem::temp_directory_path() / "p2pvs_bench_video_encode.mp4").string();
-  for (const char *preset : {"medium", "veryfast", "superfast", "ultrafast"}) {
+  // The presets with the recorder's tune, then ultrafast with others (animation alone has two B-frames).
+  const p2pvs::H264Settings recorder;
+  std::vector<std::pair<std::string, std::string>> variants;
+  for (const char *preset : {"medium", "veryfast", "superfast", "ultrafast"})
+    variants.emplace_back(preset, recorder.tune);
+  for (const char *tune : {"animation", "zerolatency", ""})
+    variants.emplace_back("ultrafast", tune);
+  for (const auto &[preset, tune] : variants) {
     p2pvs::H264Settings h;
     h.preset = preset;
+    h.tune = tune;
     double total = 0, convert = 0;
     {
       p2pvs::LibavSink sink(out, size, 30.0, h);
@@ -58,10 +68,11 @@ int main(int argc, char **argv)
     while (n < frames.size() && back.read(f))
       psnr += cv::PSNR(f, frames[n++]);
     const double k = 1.0 / static_cast<double>(frames.size());
-    std::cout << std::fixed << std::setprecision(2) << std::setw(9) << preset << " tune " << h.tune << " crf " << h.crf
-              << ": per frame " << total * k << " ms CPU (BGR to YUV " << convert * k << ", x264 and muxing "
-              << (total - convert) * k << "), " << std::filesystem::file_size(out) / 1024 << " KiB, PSNR "
-              << (n ? psnr / static_cast<double>(n) : 0.0) << " dB over " << n << " frames\n";
+    std::cout << std::fixed << std::setprecision(2) << std::setw(9) << preset << " tune "
+              << (h.tune.empty() ? "none" : h.tune) << " crf " << h.crf << ": per frame " << total * k
+              << " ms CPU (BGR to YUV " << convert * k << ", x264 and muxing " << (total - convert) * k << "), "
+              << std::filesystem::file_size(out) / 1024 << " KiB, PSNR " << (n ? psnr / static_cast<double>(n) : 0.0)
+              << " dB over " << n << " frames\n";
   }
   std::filesystem::remove(out);
   return 0;

@@ -229,6 +229,7 @@ TEST(VideoEncoder, TheH264KeepsThinLinesAndSmallTextAndUsesTheChosenPreset)
   EXPECT_NE(bytes.find("ref=1"), std::string::npos);
   EXPECT_NE(bytes.find("deblock=0"), std::string::npos);
   EXPECT_NE(bytes.find("crf=20.0"), std::string::npos);
+  EXPECT_NE(bytes.find("bframes=0"), std::string::npos) << "zerolatency: no B-frames";
   // 35 dB of PSNR and more is where a coding error stops being visible; the 4:2:0 chroma of the colour lines costs
   // the most.
   cv::VideoCapture cap(p.string(), cv::CAP_FFMPEG);
@@ -254,3 +255,4 @@ TEST(VideoEncoder, TheLibavSinkRefusesAnOddSizeOrABadRate)
   EXPECT_THROW(LibavSink(p, cv::Size(320, 180), 30.0, wrong), std::runtime_error);
   std::filesystem::remove(p);
 }
+

@@ -19,8 +19,12 @@ struct H264Settings {
     sharp edges, little motion) the same to the eye: bench_video_encode measures both on a recorded run.
   */
   std::string preset = "ultrafast";
-  //! "animation": deblocks less and spends bits on flat areas, as cartoons (and plots and renders) want.
-  std::string tune = "animation";
+  /*!
+    "animation": deblocks less and spends bits on flat areas, as cartoons (and plots and renders) want; it also adds
+    two B-frames, which "zerolatency" takes away again (with the lookahead): on a recorded run x264 then takes 15%
+    less CPU time for 7% more bytes and the same PSNR (bench_video_encode).
+  */
+  std::string tune = "animation,zerolatency";
   /*!
     Constant rate factor: 0 lossless, 51 worst, x264's default 23. 20 keeps the plots' one-pixel lines and the
     small text as sharp as the "medium" preset at 23 did (OpenCV's writer, before).
