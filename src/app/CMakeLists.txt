@@ -5,7 +5,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
 # The video's encoder: FFmpeg's own libraries, so that libx264's preset and rate factor are ours to set.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil)
 
 add_library(p2pvs_app STATIC
   CameraPoseArgument.cpp

@@ -7,6 +7,8 @@
 #include <iostream>
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
+
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
@@ -14,7 +16,6 @@ extern "C" {
 #include <libavutil/imgutils.h>
 #include <libavutil/log.h>
 #include <libavutil/opt.h>
-#include <libswscale/swscale.h>
 }
 
 namespace p2pvs
@@ -37,13 +38,12 @@ struct LibavSink::Impl {
   AVStream *stream = nullptr;
   AVFrame *frame = nullptr;
   AVPacket *packet = nullptr;
-  SwsContext *sws = nullptr;
+  cv::Mat i420; //!< the frame in YUV 4:2:0, planes one after the other
   std::int64_t next = 0;
   bool headerWritten = false, trailerWritten = false;
 
   ~Impl()
   {
-    sws_freeContext(sws);
     av_packet_free(&packet);
     av_frame_free(&frame);
     avcodec_free_context(&codec);
@@ -126,7 +126,7 @@ LibavSink::LibavSink(const std::string &path, const cv::Size &size, double fps, 
   c->framerate = rate;
   c->time_base = av_inv_q(rate);
   c->thread_count = 1;
-  // BT.601 in limited range, as libswscale converts by default; said in the stream, so players agree.
+  // BT.601 in limited range, as OpenCV's BGR to I420 converts; said in the stream, so players agree.
   c->colorspace = AVCOL_SPC_SMPTE170M;
   c->color_range = AVCOL_RANGE_MPEG;
   if (m->format->oformat->flags & AVFMT_GLOBALHEADER)
@@ -163,11 +163,6 @@ LibavSink::LibavSink(const std::string &path, const cv::Size &size, double fps, 
   r = av_frame_get_buffer(m->frame, 0);
   if (r < 0)
     m->fail("frame buffer", r);
-  // Same size: only the colour conversion and the chroma's 2x2 subsampling (area: the mean of the four).
-  m->sws = sws_getContext(size.width, size.height, AV_PIX_FMT_BGR24, size.width, size.height, AV_PIX_FMT_YUV420P,
-                          SWS_AREA, nullptr, nullptr, nullptr);
-  if (!m->sws)
-    m->fail("no BGR to YUV 4:2:0 conversion", 0);
 
   r = avio_open(&m->format->pb, path.c_str(), AVIO_FLAG_WRITE);
   if (r < 0)
@@ -190,10 +185,14 @@ void LibavSink::write(const cv::Mat &bgr)
   const int r = av_frame_make_writable(m->frame);
   if (r < 0)
     m->fail("frame buffer", r);
-  const std::uint8_t *src[1] = {bgr.data};
-  const int stride[1] = {static_cast<int>(bgr.step[0])};
   const double t0 = threadCpuMs();
-  sws_scale(m->sws, src, stride, 0, bgr.rows, m->frame->data, m->frame->linesize);
+  // OpenCV's BT.601 limited-range conversion (vector code) into one I420 buffer, then its planes into the frame's
+  // (whose rows may be padded).
+  cv::cvtColor(bgr, m->i420, cv::COLOR_BGR2YUV_I420);
+  const int W = bgr.cols, H = bgr.rows;
+  const std::uint8_t *planes[4] = {m->i420.data, m->i420.data + W * H, m->i420.data + W * H + W * H / 4, nullptr};
+  const int lines[4] = {W, W / 2, W / 2, 0};
+  av_image_copy(m->frame->data, m->frame->linesize, planes, lines, AV_PIX_FMT_YUV420P, W, H);
   m_convertMs += threadCpuMs() - t0;
   m->frame->pts = m->next++;
   m->send(m->frame);
