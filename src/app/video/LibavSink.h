@@ -19,8 +19,12 @@ struct H264Settings {
     sharp edges, little motion) the same to the eye: bench_video_encode measures both on a recorded run.
   */
   std::string preset = "ultrafast";
-  //! "animation": deblocks less and spends bits on flat areas, as cartoons (and plots and renders) want.
-  std::string tune = "animation";
+  /*!
+    "animation": deblocks less and spends bits on flat areas, as cartoons (and plots and renders) want; it also adds
+    two B-frames, which "zerolatency" takes away again (with the lookahead): on a recorded run x264 then takes 15%
+    less CPU time for 7% more bytes and the same PSNR (bench_video_encode).
+  */
+  std::string tune = "animation,zerolatency";
   /*!
     Constant rate factor: 0 lossless, 51 worst, x264's default 23. 20 keeps the plots' one-pixel lines and the
     small text as sharp as the "medium" preset at 23 did (OpenCV's writer, before).
@@ -29,10 +33,12 @@ struct H264Settings {
 };
 
 /*!
-  An MP4 written with FFmpeg's libraries directly (libavformat's mp4 muxer, libavcodec's libx264, libswscale for
-  BGR to YUV 4:2:0): unlike OpenCV's VideoWriter, the preset, tune and rate factor are ours to choose. Without
-  libx264 in this FFmpeg, MPEG-4 Part 2 with a warning on stderr; throws std::runtime_error when neither opens or when
-  close() finds no video on disk. x264 runs in one thread: the encoder's own thread already runs beside the loop.
+  An MP4 written with FFmpeg's libraries directly (libavformat's mp4 muxer, libavcodec's libx264; BGR to YUV
+  4:2:0 by OpenCV's cvtColor: 0.8 against libswscale's 1.0 ms a 720p frame, and nearer the input, 44.7 against 40.2
+  dB PSNR on a recorded run): unlike OpenCV's VideoWriter, the preset, tune and rate
+  factor are ours to choose. Without libx264 in this FFmpeg, MPEG-4 Part 2 with a warning on stderr; throws
+  std::runtime_error when neither opens or when close() finds no video on disk. x264 runs in one thread: the encoder's
+  own thread already runs beside the loop.
 */
 class LibavSink : public FrameSink
 {
