@@ -151,21 +151,22 @@ void boreNormals(const Cloud &cloud, int k, pcl::PointCloud<pcl::Normal> &out)
 }
 
 /*!
-  The axis direction's covariance of a cylinder (a point c on the axis, the unit axis a, the radius R) fitted to
-  points p_i by least squares on r_i = |rho_i| - R, with w_i = p_i - c, s_i = a^T w_i and rho_i = w_i - s_i a. With
-  f1, f2 orthogonal to a, moving c by alpha_k f_k and turning a to a + beta_k f_k changes the residual by
+  The covariance of a cylinder (a point c on the axis, the unit axis a, the radius R) fitted to points p_i by least
+  squares on r_i = |rho_i| - R, with w_i = p_i - c, s_i = a^T w_i and rho_i = w_i - s_i a. With f1, f2 orthogonal to
+  a, moving c by alpha_k f_k and turning a to a + beta_k f_k changes the residual by
   \f[ \frac{\partial r_i}{\partial \alpha_k} = -\hat\rho_i^\top f_k, \qquad
        \frac{\partial r_i}{\partial \beta_k} = -s_i\, \hat\rho_i^\top f_k, \qquad
        \frac{\partial r_i}{\partial R} = -1, \f]
   and the covariance of (alpha, beta, R) is \f$ \hat\sigma^2 (J^\top J)^{-1} \f$ with
-  \f$ \hat\sigma^2 = \sum r_i^2 / (N - 5) \f$; its beta block, mapped by (f1, f2), is the axis's.
+  \f$ \hat\sigma^2 = \sum r_i^2 / (N - 5) \f$. Mapped by (f1, f2): its beta block is the axis's, its alpha block
+  that of the axis's crossing of the plane through c normal to a, and their off-diagonal block the two's.
 */
-Eigen::Matrix3d cylinderAxisCovariance(const Cloud &points, const std::vector<int> &inliers, const Eigen::Vector3d &c,
-                                       const Eigen::Vector3d &a, double radius)
+void setCylinderCovariance(BoreAxis &b, const Cloud &points, const std::vector<int> &inliers)
 {
+  const Eigen::Vector3d &c = b.mouth, &a = b.axis;
   const int n = static_cast<int>(inliers.size());
   if (n <= 5)
-    return Eigen::Matrix3d::Zero();
+    return;
   Eigen::Vector3d f1 = Eigen::Vector3d::UnitX() - a.x() * a;
   if (f1.norm() < 1e-3)
     f1 = Eigen::Vector3d::UnitY() - a.y() * a;
@@ -184,15 +185,17 @@ Eigen::Matrix3d cylinderAxisCovariance(const Cloud &points, const std::vector<in
     Eigen::Matrix<double, 5, 1> J;
     J << -u.dot(f1), -u.dot(f2), -s * u.dot(f1), -s * u.dot(f2), -1.0;
     information += J * J.transpose();
-    sum += (d - radius) * (d - radius);
+    sum += (d - b.radius) * (d - b.radius);
   }
   const Eigen::Matrix<double, 5, 5> inverse = information.inverse();
   if (!inverse.allFinite())
-    return Eigen::Matrix3d::Zero();
-  const Eigen::Matrix2d beta = sum / (n - 5) * inverse.block<2, 2>(2, 2);
+    return;
+  const Eigen::Matrix<double, 4, 4> C = sum / (n - 5) * inverse.topLeftCorner<4, 4>();
   Eigen::Matrix<double, 3, 2> F;
   F << f1, f2;
-  return F * beta * F.transpose();
+  b.axisCovariance = F * C.block<2, 2>(2, 2) * F.transpose();
+  b.mouthCovariance = F * C.block<2, 2>(0, 0) * F.transpose();
+  b.mouthAxisCovariance = F * C.block<2, 2>(0, 2) * F.transpose();
 }
 
 } // namespace
@@ -307,7 +310,9 @@ std::optional<BoreAxis> fitBoreAxis(const Cloud &cloud, const std::vector<PixelC
     why = "bore radius " + std::to_string(b.radius * 1000) + " mm does not match the mouth";
     return std::nullopt;
   }
-  b.axisCovariance = cylinderAxisCovariance(*side, inliers.indices, onAxis, b.axis, b.radius);
+  // Where the axis meets the wall (b.axis is within boreMaxTiltDeg of n, so n^T a > 0).
+  b.mouth = onAxis - plane.signedDistance(onAxis) / plane.n.dot(b.axis) * b.axis;
+  setCylinderCovariance(b, *side, inliers.indices);
   return b;
 }
 

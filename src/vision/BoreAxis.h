@@ -17,8 +17,14 @@ struct BoreAxis {
   double radius = 0;
   int points = 0;
   int inliers = 0;
+  //! Where the axis meets the wall plane (camera frame, m): the centre of the mouth of a bore at any tilt.
+  Eigen::Vector3d mouth = Eigen::Vector3d::Zero();
   //! Covariance of axis (camera frame, rank 2, orthogonal to it): the cylinder fit's, from its inliers' residuals.
   Eigen::Matrix3d axisCovariance = Eigen::Matrix3d::Zero();
+  //! The same fit's covariance of the axis's position at mouth, orthogonal to the axis (rank 2), for a wall plane
+  //! taken as exact, and its cross-covariance with the axis (position rows, axis columns).
+  Eigen::Matrix3d mouthCovariance = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d mouthAxisCovariance = Eigen::Matrix3d::Zero();
 };
 
 /*!

@@ -1,22 +1,35 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "DetectionCovariance.h"
 
+#include <algorithm>
+
 namespace p2pvs
 {
 
 Eigen::Matrix<double, 6, 6> detectionCovariance(const WallPlane &plane, const RimCircle &mouth, AxisSource source,
-                                                const Eigen::Matrix3d &boreAxisCovariance, double coneHalfAngle)
+                                                const BoreAxis *bore, MouthSource mouthSource, double coneHalfAngle)
 {
+  Eigen::Matrix<double, 6, 6> S = Eigen::Matrix<double, 6, 6>::Zero();
+  if (mouthSource == MouthSource::Bore && bore && source == AxisSource::Bore) {
+    const Eigen::Vector3d &a = bore->axis;
+    const double na = std::max(0.2, plane.n.dot(a));
+    const Eigen::Matrix3d Ja = a / na * plane.heightJacobian(bore->mouth);
+    const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - a * plane.n.transpose() / na;
+    S.topLeftCorner<3, 3>() = Ja * plane.covariance * Ja.transpose() + P * bore->mouthCovariance * P.transpose();
+    S.topRightCorner<3, 3>() = P * bore->mouthAxisCovariance;
+    S.bottomLeftCorner<3, 3>() = S.topRightCorner<3, 3>().transpose();
+    S.bottomRightCorner<3, 3>() = bore->axisCovariance;
+    return S;
+  }
   const Eigen::Vector3d r = mouth.centre.normalized();
   const double incidence = std::max(0.2, plane.n.dot(r)); // the detector sees no wall beyond 78 degrees
   const Eigen::Matrix3d Jc = r / incidence * plane.heightJacobian(mouth.centre);
   Eigen::Matrix3d Jz;
   Jz << plane.e1, plane.e2, Eigen::Vector3d::Zero();
 
-  Eigen::Matrix<double, 6, 6> S = Eigen::Matrix<double, 6, 6>::Zero();
   S.topLeftCorner<3, 3>() = Jc * plane.covariance * Jc.transpose() + mouth.centreCovariance;
-  if (source == AxisSource::Bore) {
-    S.bottomRightCorner<3, 3>() = boreAxisCovariance;
+  if (source == AxisSource::Bore && bore) {
+    S.bottomRightCorner<3, 3>() = bore->axisCovariance;
   } else {
     S.bottomRightCorner<3, 3>() = Jz * plane.covariance * Jz.transpose();
     S.topRightCorner<3, 3>() = Jc * plane.covariance * Jz.transpose();

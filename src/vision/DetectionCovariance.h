@@ -17,12 +17,19 @@ enum class AxisSource {
   Unknown,    //!< the wall's normal for want of a cylinder: the bore was looked at and none was found
 };
 
+//! Where a detection's mouth centre comes from, for its covariance.
+enum class MouthSource {
+  Rim,  //!< the rim circle's centre on the wall
+  Bore, //!< where the bore cylinder's axis meets the wall (BoreAxis::mouth)
+};
+
 /*!
   The 6x6 covariance of a detection in the camera frame, in the order (mouth centre c, axis z_h), m and unitless.
 
-  The mouth's centre is where the rim, put on the wall plane along the pixels' rays, has its circle. A change theta
-  of the plane (WallPlane) moves the rim points along their rays by h / (n^T r) for a plane displaced by h along n,
-  and so the centre by the same along its own ray r = c / |c|; the circle fit adds its in-plane share C_circle:
+  With MouthSource::Rim, the mouth's centre is where the rim, put on the wall plane along the pixels' rays, has its
+  circle. A change theta of the plane (WallPlane) moves the rim points along their rays by h / (n^T r) for a plane
+  displaced by h along n, and so the centre by the same along its own ray r = c / |c|; the circle fit adds its
+  in-plane share C_circle:
   \f[ \Sigma_{cc} = J_c \Sigma_\theta J_c^\top + C_{circle}, \qquad
       J_c = \frac{r}{n^\top r}\, \frac{\partial h(c)}{\partial \theta}. \f]
   With the wall normal as the axis, J_z = [e1 e2 0], \f$ \Sigma_{zz} = J_z \Sigma_\theta J_z^\top \f$ and
@@ -31,8 +38,16 @@ enum class AxisSource {
   anywhere within the cylinder search's cone of half-angle beta about the normal; a uniform spread over that
   disc of directions has variance beta^2 / 4 along each direction orthogonal to n, added to the normal's own:
   such a detection tells the mouth, and next to nothing about the axis.
+
+  With MouthSource::Bore (and the bore's axis), the centre is where the axis a meets the plane: the plane displaced
+  by h moves it along a by h / (n^T a), and the axis's crossing moved by d orthogonally to a moves it by P d, with
+  \f$ P = I - a n^\top / (n^\top a) \f$ the projection along a onto the wall (a turn of the axis about its crossing
+  does not move it):
+  \f[ \Sigma_{cc} = J_a \Sigma_\theta J_a^\top + P \Sigma_{mouth} P^\top, \qquad
+      J_a = \frac{a}{n^\top a}\, \frac{\partial h(c)}{\partial \theta}, \qquad \Sigma_{cz} = P\, \Sigma_{mouth,axis}.
+  \f]
 */
 Eigen::Matrix<double, 6, 6> detectionCovariance(const WallPlane &plane, const RimCircle &mouth, AxisSource source,
-                                                const Eigen::Matrix3d &boreAxisCovariance, double coneHalfAngle);
+                                                const BoreAxis *bore, MouthSource mouthSource, double coneHalfAngle);
 
 } // namespace p2pvs

@@ -241,19 +241,28 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
   const RimCircle &mouth = holes[best];
 
   HoleDetection d;
-  Eigen::Vector3d axis = plane->n;
+  Eigen::Vector3d axis = plane->n, centre = mouth.centre;
   AxisSource source = AxisSource::WallNormal;
-  Eigen::Matrix3d boreCovariance = Eigen::Matrix3d::Zero();
+  MouthSource mouthSource = MouthSource::Rim;
+  std::optional<BoreAxis> bore;
   if (active.fitBoreAxis) {
     std::string boreWhy;
-    if (const std::optional<BoreAxis> b = fitBoreAxis(in, labels, K, *plane, mouth, active, boreWhy)) {
+    bore = fitBoreAxis(in, labels, K, *plane, mouth, active, boreWhy);
+    if (bore) {
       d.boreFitted = true;
-      const double tilt = std::acos(std::clamp(b->axis.dot(plane->n), -1.0, 1.0));
+      const double tilt = std::acos(std::clamp(bore->axis.dot(plane->n), -1.0, 1.0));
       if (tilt > active.boreMinTiltDeg * M_PI / 180.0) {
-        axis = b->axis;
+        axis = bore->axis;
         d.axisFromBore = true;
         source = AxisSource::Bore;
-        boreCovariance = b->axisCovariance;
+        // The rim of a tilted bore is biased towards the tilt: where the bore's side is seen, its first
+        // millimetres, projected on the wall along the wall's normal, lie off the mouth by their depth times the
+        // tilt's tangent (RimExtraction.h). The cylinder's axis meets the wall at the mouth's centre whatever the tilt.
+        if (active.mouthFromBoreAxis) {
+          centre = bore->mouth;
+          mouthSource = MouthSource::Bore;
+          d.mouthFromBore = true;
+        }
       } else {
         d.boreNote = "bore axis " + std::to_string(tilt * 180 / M_PI) + " deg from the wall normal: normal kept";
       }
@@ -262,13 +271,14 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
       source = AxisSource::Unknown;
     }
   }
-  d.cMh = holeFrame(mouth.centre, axis);
+  d.cMh = holeFrame(centre, axis);
+  d.rimCentre = vpTranslationVector(mouth.centre.x(), mouth.centre.y(), mouth.centre.z());
   for (unsigned r = 0; r < 3; ++r)
     for (unsigned c = 0; c < 4; ++c)
       if (!std::isfinite(d.cMh[r][c]))
         return failed(HoleDetectionFailure::BadInput, "non-finite pose");
-  const Eigen::Matrix<double, 6, 6> S =
-      detectionCovariance(*plane, mouth, source, boreCovariance, active.boreMaxTiltDeg * M_PI / 180.0);
+  const Eigen::Matrix<double, 6, 6> S = detectionCovariance(*plane, mouth, source, bore ? &*bore : nullptr, mouthSource,
+                                                            active.boreMaxTiltDeg * M_PI / 180.0);
   if (!S.allFinite())
     return failed(HoleDetectionFailure::BadInput, "non-finite covariance");
   d.covariance.resize(6, 6);

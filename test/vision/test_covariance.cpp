@@ -74,3 +74,13 @@ TEST(HoleDetectorCovariance, NeesNearItsDimensionOnANormalHole)
   EXPECT_GT(s.all / s.frames, 2.5);
   EXPECT_LT(s.all / s.frames, 10.0);
 }
+
+TEST(HoleDetectorCovariance, NeesNearItsDimensionOnATiltedBore)
+{
+  // 12 degrees: the axis and, where the cylinder is found, the mouth come from the bore's cylinder, with that fit's
+  // covariance; frames where it is not found carry the wide cone of the axis's search.
+  const NeesSums s = neesOverViewpoints(100, 12, 11);
+  ASSERT_GE(s.frames, 90);
+  EXPECT_GT(s.all / s.frames, 2.5);
+  EXPECT_LT(s.all / s.frames, 10.0);
+}

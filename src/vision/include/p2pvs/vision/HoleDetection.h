@@ -5,6 +5,7 @@
 
 #include <visp3/core/vpHomogeneousMatrix.h>
 #include <visp3/core/vpMatrix.h>
+#include <visp3/core/vpTranslationVector.h>
 
 namespace p2pvs
 {
@@ -41,6 +42,10 @@ struct HoleDetection {
   //! kept. False when the fit was not tried or found no cylinder (z_h is then the wall's normal for want of one).
   bool boreFitted = false;
   std::string boreNote; //!< why the bore's cylinder was not used, when it was tried
+  //! The origin of cMh is where the bore cylinder's axis meets the wall (HoleDetectorParams::mouthFromBoreAxis),
+  //! not the rim circle's centre.
+  bool mouthFromBore = false;
+  vpTranslationVector rimCentre; //!< the rim circle's centre on the wall (camera frame, m), whatever the origin
 
   /*!
     6x6 covariance of (mouth centre, axis z_h), both in the camera frame (m and unitless), from the depth noise

@@ -53,6 +53,9 @@ struct HoleDetectorParams {
   //! The cylinder is searched within this of the wall normal; a frame whose fit finds none says the axis is
   //! somewhere in that cone (HoleDetection::covariance).
   double boreMaxTiltDeg = 30;
+  //! When the bore's axis is taken (tilted beyond boreMinTiltDeg), the mouth's centre is where that axis meets the
+  //! wall plane; false: the rim circle's centre, which a tilted bore's visible side pulls towards the tilt.
+  bool mouthFromBoreAxis = true;
   int boreMinPoints = 150;
   int boreMaxPoints = 400; //!< the bore is subsampled to this many points
   double boreSigmas = 2;   //!< cylinder inlier distance, in sigma_z at the hole
