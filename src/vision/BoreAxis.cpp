@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Dense>
 #include <pcl/ModelCoefficients.h>
 #include <pcl/PointIndices.h>
 #include <pcl/common/common.h>
@@ -75,6 +76,65 @@ public:
     return count;
   }
 };
+
+/*!
+  The least-squares cylinder through points (the geometric residuals r_i = |rho_i| - R of setCylinderCovariance,
+  where their Jacobian is derived), by Gauss-Newton from the model `in` (PCL's 7 coefficients: a point on the axis,
+  the axis, the radius) in double precision, on its five degrees of freedom. PCL's own refinement
+  (optimizeModelCoefficients) runs Levenberg-Marquardt in single precision with numerical derivatives on all seven
+  coefficients, two of which (the point's slide along the axis and the axis's length) are free, on the algebraic
+  residuals d^2 - R^2. False when the points leave it undetermined.
+*/
+bool refineCylinder(const Cloud &points, const pcl::Indices &inliers, const Eigen::VectorXf &in, int iterations,
+                    Eigen::VectorXf &out)
+{
+  if (inliers.size() < 6)
+    return false;
+  Eigen::Vector3d c = in.head<3>().cast<double>(), a = in.segment<3>(3).cast<double>().normalized();
+  double R = in[6];
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const int i : inliers)
+    mean += points[i].getVector3fMap().cast<double>();
+  mean /= static_cast<double>(inliers.size());
+  for (int it = 0; it < iterations; ++it) {
+    c += a.dot(mean - c) * a; // the axis's point nearest the points: position and direction then decouple
+    Eigen::Vector3d f1 = Eigen::Vector3d::UnitX() - a.x() * a;
+    if (f1.norm() < 1e-3)
+      f1 = Eigen::Vector3d::UnitY() - a.y() * a;
+    f1.normalize();
+    const Eigen::Vector3d f2 = a.cross(f1);
+    Eigen::Matrix<double, 5, 5> JtJ = Eigen::Matrix<double, 5, 5>::Zero();
+    Eigen::Matrix<double, 5, 1> Jtr = Eigen::Matrix<double, 5, 1>::Zero();
+    for (const int i : inliers) {
+      const Eigen::Vector3d w = points[i].getVector3fMap().cast<double>() - c;
+      const double sAxis = a.dot(w);
+      const Eigen::Vector3d rho = w - sAxis * a;
+      const double d = rho.norm();
+      if (!(d > 0))
+        continue;
+      const Eigen::Vector3d u = rho / d;
+      Eigen::Matrix<double, 5, 1> J;
+      J << -u.dot(f1), -u.dot(f2), -sAxis * u.dot(f1), -sAxis * u.dot(f2), -1.0;
+      JtJ.selfadjointView<Eigen::Lower>().rankUpdate(J);
+      Jtr += J * (d - R);
+    }
+    const Eigen::LDLT<Eigen::Matrix<double, 5, 5>> solver(JtJ.selfadjointView<Eigen::Lower>());
+    if (solver.info() != Eigen::Success)
+      return false;
+    const Eigen::Matrix<double, 5, 1> step = -solver.solve(Jtr);
+    if (!step.allFinite())
+      return false;
+    c += step(0) * f1 + step(1) * f2;
+    a = (a + step(2) * f1 + step(3) * f2).normalized();
+    R += step(4);
+    if (step.head<2>().norm() < 1e-8 && step.segment<2>(2).norm() < 1e-7 && std::abs(step(4)) < 1e-8)
+      break;
+  }
+  out.resize(7);
+  out << static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z()), static_cast<float>(a.x()),
+      static_cast<float>(a.y()), static_cast<float>(a.z()), static_cast<float>(R);
+  return out.allFinite();
+}
 
 /*!
   What pcl::NormalEstimation with a k-d tree and k neighbours computes (PCL's own plane fit on the same neighbours,
@@ -256,7 +316,9 @@ std::optional<BoreAxis> fitBoreAxis(const Cloud &cloud, const std::vector<PixelC
   const double zHole = mouth.centre.z();
   const double rExpected = 0.5 * params.expectedDiameter;
   // What pcl::SACSegmentationFromNormals does for a cylinder (RANSAC, the model refined on its inliers, which are
-  // then selected again), on a model that counts inliers faster.
+  // then selected again), on a model that counts inliers faster, refined by least squares on the geometric
+  // residuals: PCL's refinement of the algebraic ones, on the part of the bore's side a view shows, put the axis's
+  // crossing of the wall, the mouth of a tilted bore, 0.4 to 0.75 mm off on the servo's views (test_tilted_rendered).
   const auto model = std::make_shared<CountingCylinder>(side);
   model->setInputNormals(sideNormals);
   model->setRadiusLimits(rExpected * (1 - params.diameterTolerance), rExpected * (1 + params.diameterTolerance));
@@ -275,7 +337,8 @@ std::optional<BoreAxis> fitBoreAxis(const Cloud &cloud, const std::vector<PixelC
     ransac.getInliers(inliers.indices);
     Eigen::VectorXf coarse(model->getModelSize()), refined(model->getModelSize());
     ransac.getModelCoefficients(coarse);
-    model->optimizeModelCoefficients(inliers.indices, coarse, refined);
+    if (!refineCylinder(*side, inliers.indices, coarse, 10, refined))
+      refined = coarse;
     coefficients.values.assign(refined.data(), refined.data() + refined.size());
     model->selectWithinDistance(refined, threshold, inliers.indices);
   }
