@@ -27,6 +27,7 @@ add_library(p2pvs_app STATIC
   TruthStream.cpp
   video/DepthPanel.cpp
   video/FrameComposer.cpp
+  video/InsertionView.cpp
   video/LibavSink.cpp
   video/OutsideView.cpp
   video/RobotDrawing.cpp

@@ -93,9 +93,9 @@ int runServoCommand(const ServoOptions &o)
       log.write(r, extra);
       if (video && rig.depth) {
         const DepthView d = rig.depth();
-        video->observe(r, d.depth, d.camera);
+        video->observe(r, d.depth, d.camera, ic);
       } else if (video) {
-        video->observe(r);
+        video->observe(r, nullptr, nullptr, ic);
       }
     };
     const RunWithInsertion run = runServoAndInsertion(

@@ -226,7 +226,8 @@ InsertionSummary InsertionPhase::run(double t0, const std::optional<vpHomogeneou
   auto readPhysics = [&]() {
     ic.simulated = m.rig != nullptr;
     try {
-      const TipInHole p = tipInHole(c.wMh.inverse() * m.trueWMt());
+      ic.hMt = c.wMh.inverse() * m.trueWMt();
+      const TipInHole p = tipInHole(ic.hMt);
       ic.depth = p.depth;
       ic.lateral = p.lateral;
       ic.tilt = p.tilt;

@@ -69,6 +69,12 @@ void caption(cv::Mat &panel, const std::string &s, double scale)
   text(panel, s, {5, ts.height + 3}, scale, cv::Scalar(255, 255, 255));
 }
 
+// The plots' time axis: the servo's duration, and the insertion phase's timeout after it when there is one.
+double plotSpan(const RunSpec &c)
+{
+  return c.duration + (c.insertion ? c.insertion->timeout : 0.0);
+}
+
 std::string fmt(const char *f, double a, double b = 0, double c = 0)
 {
   char buf[160];
@@ -87,9 +93,12 @@ FrameComposer::FrameComposer(const cv::Size &frameSize, const RunSpec &config, c
                                                                         {"e21", {60, 170, 60}},
                                                                         {"e22", {40, 40, 210}},
                                                                         {"e13", {170, 80, 150}}},
-                                                                       config.duration, true),
-      m_speed("tool speed |v|", "mm/s", {{"cmd", {200, 90, 30}}, {"meas", {40, 140, 250}}}, config.duration, false),
-      m_turn("tool turn rate |w|", "deg/s", {{"cmd", {200, 90, 30}}, {"meas", {40, 140, 250}}}, config.duration, false)
+                                                                       plotSpan(config), true),
+      m_speed("tool speed |v|", "mm/s", {{"cmd", {200, 90, 30}}, {"meas", {40, 140, 250}}}, plotSpan(config), false),
+      m_turn("tool turn rate |w|", "deg/s", {{"cmd", {200, 90, 30}}, {"meas", {40, 140, 250}}}, plotSpan(config),
+             false),
+      m_force("insertion forces", "N", {{"wrist |F|", {200, 90, 30}}, {"contact", {40, 40, 210}}}, plotSpan(config),
+              false)
 {
   const cv::Rect &o = m_layout.outside;
   m_outside = std::make_unique<OutsideView>(
@@ -116,7 +125,13 @@ const cv::Mat &FrameComposer::compose(const VideoFrameInput &in)
   const CycleRecord &r = *in.record;
   double t0 = threadCpuMs();
   cv::Mat ov = m_frame(m_layout.outside);
-  m_outside->render(in.robot, ov);
+  const InsertionCycle *ic =
+      in.insertion && in.insertion->stage != InsertionStage::servo && m_config.insertion ? in.insertion : nullptr;
+  m_showedInsertion = ic != nullptr;
+  if (ic)
+    drawInsertion(in, ov);
+  else
+    m_outside->render(in.robot, ov);
   m_times.outside += msSince(t0);
 
   t0 = threadCpuMs();
@@ -126,27 +141,55 @@ const cv::Mat &FrameComposer::compose(const VideoFrameInput &in)
   t0 = threadCpuMs();
   const double fs = std::clamp(m_layout.outside.height / 900.0, 0.35, 0.6);
   cv::Point2d hole;
-  if (m_outside->project(m_wPhole, hole)) {
+  if (!ic && m_outside->project(m_wPhole, hole)) {
     const cv::Point c(cvRound(hole.x), cvRound(hole.y));
     cv::circle(ov, c, std::max(6, ov.rows / 45), kHoleMarker, 2, cv::LINE_AA);
     text(ov, "hole", c + cv::Point(std::max(8, ov.rows / 40), -6), fs, kHoleMarker, 1);
   }
-  caption(ov, "outside view: " + m_title, fs);
+  caption(ov,
+          ic ? "close view at the mouth, cut along the bore axis (true tool on its wrist); inset: outside view"
+             : "outside view: " + m_title,
+          fs);
 
   m_errors.add(r.t, {1000 * r.e[0], 1000 * r.e[1], 1000 * r.e[2], 1000 * r.e[3], 1000 * r.e[4]});
+  if (ic) {
+    const auto &F = ic->wrench.force;
+    m_force.add(r.t, {std::hypot(F[0], F[1], F[2]), ic->contact.normalForce});
+  }
   m_speed.add(r.t, {1000 * norm3(r.toolTwist, 0), 1000 * norm3(r.measuredTwist, 0)});
   m_turn.add(r.t, {vpMath::deg(norm3(r.toolTwist, 3)), vpMath::deg(norm3(r.measuredTwist, 3))});
   cv::Mat e = m_frame(m_layout.errors), v = m_frame(m_layout.speed), w = m_frame(m_layout.turn);
-  m_errors.draw(e);
+  if (ic)
+    m_force.draw(e);
+  else
+    m_errors.draw(e);
   m_speed.draw(v);
   m_turn.draw(w);
-  drawStatus(r);
+  drawStatus(r, ic);
   // Thin separators between the panels.
   for (const cv::Rect &p : {m_layout.outside, m_layout.camera, m_layout.status, m_layout.errors, m_layout.speed})
     cv::rectangle(m_frame, p, cv::Scalar(120, 120, 120), 1);
   m_times.drawing += msSince(t0);
   ++m_times.frames;
   return m_frame;
+}
+
+void FrameComposer::drawInsertion(const VideoFrameInput &in, cv::Mat &panel)
+{
+  if (!m_close)
+    m_close = std::make_unique<InsertionCloseView>(*m_config.insertion, static_cast<unsigned int>(panel.cols),
+                                                   static_cast<unsigned int>(panel.rows));
+  m_close->render(*in.insertion, panel);
+  // The outside view, a third of the panel's size, under the caption at the top left.
+  if (m_outsideFull.empty())
+    m_outsideFull.create(panel.rows, panel.cols, CV_8UC3);
+  m_outside->render(in.robot, m_outsideFull);
+  const int iw = panel.cols / 3, ih = panel.rows / 3, top = std::max(18, panel.rows / 22);
+  if (iw > 8 && ih > 8 && top + ih + 2 <= panel.rows) {
+    cv::Mat inset = panel(cv::Rect(2, top, iw, ih));
+    cv::resize(m_outsideFull, inset, inset.size(), 0, 0, cv::INTER_AREA);
+    cv::rectangle(panel, cv::Rect(1, top - 1, iw + 2, ih + 2), cv::Scalar(90, 90, 90), 1);
+  }
 }
 
 void FrameComposer::drawCamera(const VideoFrameInput &in)
@@ -175,11 +218,13 @@ void FrameComposer::drawCamera(const VideoFrameInput &in)
   const double fs = std::clamp(panel.rows / 700.0, 0.32, 0.55);
   caption(panel,
           fmt("camera depth %.1f-%.1f m | white: measured hole | magenta: desired axis", m_depthNear, m_depthFar), fs);
-  if (!r.detected)
+  if (!r.detected && m_showedInsertion)
+    text(panel, "camera not used: the insertion runs on the arm's kinematics", {8, panel.rows - 10}, fs, kText, 1);
+  else if (!r.detected)
     text(panel, r.lost ? "HOLE LOST" : "no measurement", {8, panel.rows - 10}, 1.6 * fs, kRed, 2);
 }
 
-void FrameComposer::drawStatus(const CycleRecord &r)
+void FrameComposer::drawStatus(const CycleRecord &r, const InsertionCycle *insertion)
 {
   cv::Mat s = m_frame(m_layout.status);
   s.setTo(cv::Scalar(255, 255, 255));
@@ -190,7 +235,12 @@ void FrameComposer::drawStatus(const CycleRecord &r)
   const double eMax = maxAbs(r.eTrue);
   std::string state;
   cv::Scalar stateColour = kText;
-  if (!r.servoActive) {
+  if (insertion) {
+    state = std::string("insertion: ") + toString(insertion->stage) +
+            (insertion->simulated ? ", contact simulated" : ", tool rigid on the flange") +
+            (r.servoActive ? ", servoing" : "");
+    stateColour = kGreen;
+  } else if (!r.servoActive) {
     state = fmt("waiting: the servo starts at %.1f s", m_config.startDelay);
   } else if (r.lost) {
     state = "hole lost: decelerating / at rest";

@@ -12,9 +12,11 @@
 #include <p2pvs/sim/OsmesaRenderer.h>
 
 #include "video/DepthPanel.h"
+#include "video/InsertionView.h"
 #include "video/OutsideView.h"
 #include "video/TracePlot.h"
 #include "video/VideoLayout.h"
+#include <p2pvs/loop/InsertionPhase.h>
 #include <p2pvs/loop/RunSpec.h>
 #include <p2pvs/loop/ServoLoop.h>
 
@@ -24,10 +26,11 @@ namespace p2pvs
 //! What one video frame shows, taken at one control cycle.
 struct VideoFrameInput {
   const CycleRecord *record = nullptr;
-  std::vector<Primitive> robot;             //!< the arm and its payload, world poses
-  vpHomogeneousMatrix wMc;                  //!< true camera pose, for rendering the depth when the loop has no frame
-  const DepthImage *depth = nullptr;        //!< the loop's own D435 frame, if it has one (then it is shown as is)
-  const CameraModel *depthCamera = nullptr; //!< the camera of that frame
+  std::vector<Primitive> robot;              //!< the arm and its payload, world poses
+  vpHomogeneousMatrix wMc;                   //!< true camera pose, for rendering the depth when the loop has no frame
+  const DepthImage *depth = nullptr;         //!< the loop's own D435 frame, if it has one (then it is shown as is)
+  const CameraModel *depthCamera = nullptr;  //!< the camera of that frame
+  const InsertionCycle *insertion = nullptr; //!< the insertion phase's cycle, when the run is in it
 };
 
 //! Milliseconds of the composing thread's CPU time spent per stage, summed over the frames composed.
@@ -41,6 +44,10 @@ struct ComposeTimes {
   colour-mapped, with vpFeaturePointToPlane::overlay() of the measured pose drawn on it; the five distance errors
   and the speed norms as live plots; the time and the run's status. Renders offscreen with its own renderers, so it
   never disturbs the loop's camera.
+
+  During an insertion phase (an input with `insertion` past the servo) the outside view's panel shows the
+  InsertionCloseView of the tool and the mouth, with the outside view as an inset in its top left corner, and the
+  errors' plot gives way to the wrist's and the contact's forces. Without an insertion section nothing changes.
 */
 class FrameComposer
 {
@@ -59,6 +66,10 @@ public:
   const VideoLayout &layout() const { return m_layout; }
   //! The camera of the depth panel when the composer renders it itself (panel-sized intrinsics).
   const CameraModel &panelCamera() const { return m_panelCamera; }
+  //! True when the last frame showed the insertion's close view.
+  bool lastShowedInsertion() const { return m_showedInsertion; }
+  //! The close view, once the insertion phase has started (nullptr before).
+  const InsertionCloseView *closeView() const { return m_close.get(); }
   //! What the last frame's overlay was, in the depth image's own pixels, and the scale to the panel's.
   const vpFeaturePointToPlane::Overlay &lastOverlay() const { return m_lastOverlay; }
   double lastOverlayScale() const { return m_lastScale; }
@@ -66,7 +77,9 @@ public:
 
 private:
   void drawCamera(const VideoFrameInput &in);
-  void drawStatus(const CycleRecord &r);
+  void drawStatus(const CycleRecord &r, const InsertionCycle *insertion);
+  //! The close view with the outside view inset, into the outside view's panel.
+  void drawInsertion(const VideoFrameInput &in, cv::Mat &panel);
 
   const RunSpec &m_config;
   std::string m_title;
@@ -82,9 +95,12 @@ private:
   vpFeaturePointToPlane::Overlay m_lastOverlay;
   double m_lastScale = 1;
   double m_depthNear, m_depthFar;
-  TracePlot m_errors, m_speed, m_turn;
+  TracePlot m_errors, m_speed, m_turn, m_force;
+  std::unique_ptr<InsertionCloseView> m_close; //!< made on the insertion phase's first frame
+  cv::Mat m_outsideFull;                       //!< the outside view at full size, for the inset
   vpTranslationVector m_wPhole;
   ComposeTimes m_times;
+  bool m_showedInsertion = false;
 };
 
 } // namespace p2pvs

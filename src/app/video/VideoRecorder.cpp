@@ -74,7 +74,8 @@ VideoRecorder::VideoRecorder(const VideoSettings &settings, const RunSpec &confi
   m_encoder = std::make_unique<VideoEncoder>(settings.path, settings.size, settings.fps);
 }
 
-void VideoRecorder::observe(const CycleRecord &r, const DepthImage *depth, const CameraModel *depthCamera)
+void VideoRecorder::observe(const CycleRecord &r, const DepthImage *depth, const CameraModel *depthCamera,
+                            const InsertionCycle *insertion)
 {
   const long due = m_schedule.lastDue(r.t);
   if (due >= m_nextSample) {
@@ -84,6 +85,7 @@ void VideoRecorder::observe(const CycleRecord &r, const DepthImage *depth, const
     in.wMc = m_config.wMh * r.cMhTrue.inverse(); // the camera at the record's instant
     in.depth = depth;
     in.depthCamera = depthCamera;
+    in.insertion = insertion;
     const cv::Mat &frame = m_composer->compose(in);
     // A cycle longer than a frame period stands for every frame it spans.
     for (; m_nextSample <= due; ++m_nextSample) {

@@ -14,6 +14,7 @@
 #include "video/FrameComposer.h"
 #include "video/FrameSchedule.h"
 #include "video/VideoEncoder.h"
+#include <p2pvs/loop/InsertionPhase.h>
 #include <p2pvs/loop/Rig.h>
 #include <p2pvs/loop/RunSpec.h>
 #include <p2pvs/loop/ServoLoop.h>
@@ -56,8 +57,12 @@ public:
   VideoRecorder(const VideoSettings &settings, const RunSpec &config, const Rig &rig, const Scene &scene,
                 const CameraModel &depthCamera);
 
-  //! One control cycle; depth: the loop's own camera frame of this cycle, if it has one.
-  void observe(const CycleRecord &record, const DepthImage *depth = nullptr, const CameraModel *depthCamera = nullptr);
+  /*!
+    One control cycle; depth: the loop's own camera frame of this cycle, if it has one; insertion: the insertion
+    phase's cycle, if the run is in it (the frame then shows the close view, FrameComposer).
+  */
+  void observe(const CycleRecord &record, const DepthImage *depth = nullptr, const CameraModel *depthCamera = nullptr,
+               const InsertionCycle *insertion = nullptr);
   //! Closes the file (frames still waiting past the run's end are dropped, see FrameSchedule) and reports.
   VideoStats finish();
 

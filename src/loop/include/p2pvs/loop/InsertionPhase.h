@@ -39,6 +39,7 @@ struct InsertionCycle {
   double depth = 0;          //!< m, the same, true
   double lateral = 0;        //!< m, true distance of the tip's centre from the bore's axis
   double tilt = 0;           //!< rad, true angle between the tool's axis and the bore's
+  vpHomogeneousMatrix hMt;   //!< true tool frame in the hole frame (on its wrist once the contact is simulated)
   WristWrench wrench;        //!< the 6-axis reading (tool frame, about the compliance centre)
   ContactReport contact;     //!< contact state (world = hole frame)
   bool simulated = false;    //!< the contact simulation is running
