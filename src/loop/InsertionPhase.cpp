@@ -308,8 +308,14 @@ InsertionSummary InsertionPhase::run(double t0, const std::optional<vpHomogeneou
     // Still servoing: every fresh view of the hole replaces the odometry's estimate.
     vpColVector servoCorrection(6, 0.0);
     if (servoing) {
-      const vpHomogeneousMatrix wMcBel = bel * m.tMc;
-      const MeasurementTracker::State ms = tracker.update(m.sensor.measure(m.robot.wMt() * m.tMc, t), wMcBel, t);
+      const vpHomogeneousMatrix wMcBel = bel * m.tMc, wMcTrue = m.robot.wMt() * m.tMc;
+      // The sensor renders from the true camera, but the controller holds the hole in its own world: the frame's
+      // camera pose "as the robot reports it" is the believed one. Tracked with the true pose, the held hole would
+      // be the true world's wMh seen from the believed camera, i.e. the model error fed back as a measured error
+      // (the servo then steered the tool off by it, exactly as far as a blind feed-forward).
+      HoleMeasurement meas = m.sensor.measure(wMcTrue, t);
+      meas.wMc = wMcBel * wMcTrue.inverse() * meas.wMc;
+      const MeasurementTracker::State ms = tracker.update(meas, wMcBel, t);
       rec.detected = ms.valid;
       if (ms.valid && ms.cMh.getTranslationVector().frobeniusNorm() > servoThenFeed->minRange) {
         wMhEst = wMcBel * ms.cMh;

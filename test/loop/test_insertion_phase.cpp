@@ -140,6 +140,26 @@ TEST(InsertionPhase, AFeedForwardMoveWithALargeModelErrorMisses)
   EXPECT_EQ(res.summary.outcome, InsertionOutcome::inserted) << res.summary.stopReason;
 }
 
+TEST(InsertionPhase, ServoThenFeedHoldsTheHoleInTheControllersOwnWorld)
+{
+  // The same 5 mm error of the controller's kinematics. servo_then_feed servos on the camera's view down to
+  // min_range: the frames must be held in the controller's world (with the camera pose it believes), or the model
+  // error comes back as a measured error and the servo steers the tool off by it, as far as a blind move would.
+  RunSpec c = insertionSpec("{type: servo_then_feed, min_range: 0.1}", 0.0, 0.0, 0.2);
+  vpHomogeneousMatrix error;
+  error.buildFrom(0, 0.005, 0, 0, 0, 0);
+  const vpHomogeneousMatrix wEw = c.wMh * error * c.wMh.inverse();
+  const auto wrongOf = [wEw](const Robot &robot) {
+    const Robot *r = &robot;
+    return BelievedPose([r, wEw]() { return wEw * r->wMt(); });
+  };
+  const Result res = runInsertion(c, wrongOf, true);
+  EXPECT_EQ(res.summary.outcome, InsertionOutcome::inserted) << res.summary.stopReason;
+  EXPECT_LT(res.summary.startLateral, 1e-6);
+  // Held by the bore within its radial clearance; 5 mm off it would have landed on the wall.
+  EXPECT_LT(res.summary.finalLateral, 0.26e-3);
+}
+
 TEST(InsertionPhase, WithoutAMeasurementOrOverTheStartErrorItDoesNotStart)
 {
   const RunSpec c = insertionSpec("feed", 0.0, 0.0);
