@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -77,6 +78,40 @@ public:
   }
 };
 
+//! Two unit vectors orthogonal to the unit axis a and to each other (from the camera's x, or its y near it).
+std::pair<Eigen::Vector3d, Eigen::Vector3d> axisNormalBasis(const Eigen::Vector3d &a)
+{
+  Eigen::Vector3d f1 = Eigen::Vector3d::UnitX() - a.x() * a;
+  if (f1.norm() < 1e-3)
+    f1 = Eigen::Vector3d::UnitY() - a.y() * a;
+  f1.normalize();
+  return {f1, a.cross(f1)};
+}
+
+//! A point's geometric residual to a cylinder, |rho| - R, and its Jacobian (derived at setCylinderCovariance).
+struct CylinderResidual {
+  double r = 0;
+  Eigen::Matrix<double, 5, 1> J;
+};
+
+//! The residual of point p to the cylinder (c, a, R) in the basis (f1, f2) of axisNormalBasis(a); none on the axis.
+std::optional<CylinderResidual> cylinderResidual(const Eigen::Vector3d &p, const Eigen::Vector3d &c,
+                                                 const Eigen::Vector3d &a, double R, const Eigen::Vector3d &f1,
+                                                 const Eigen::Vector3d &f2)
+{
+  const Eigen::Vector3d w = p - c;
+  const double s = a.dot(w);
+  const Eigen::Vector3d rho = w - s * a;
+  const double d = rho.norm();
+  if (!(d > 0))
+    return std::nullopt;
+  const Eigen::Vector3d u = rho / d;
+  CylinderResidual out;
+  out.r = d - R;
+  out.J << -u.dot(f1), -u.dot(f2), -s * u.dot(f1), -s * u.dot(f2), -1.0;
+  return out;
+}
+
 /*!
   The least-squares cylinder through points (the geometric residuals r_i = |rho_i| - R of setCylinderCovariance,
   where their Jacobian is derived), by Gauss-Newton from the model `in` (PCL's 7 coefficients: a point on the axis,
@@ -98,25 +133,15 @@ bool refineCylinder(const Cloud &points, const pcl::Indices &inliers, const Eige
   mean /= static_cast<double>(inliers.size());
   for (int it = 0; it < iterations; ++it) {
     c += a.dot(mean - c) * a; // the axis's point nearest the points: position and direction then decouple
-    Eigen::Vector3d f1 = Eigen::Vector3d::UnitX() - a.x() * a;
-    if (f1.norm() < 1e-3)
-      f1 = Eigen::Vector3d::UnitY() - a.y() * a;
-    f1.normalize();
-    const Eigen::Vector3d f2 = a.cross(f1);
+    const auto [f1, f2] = axisNormalBasis(a);
     Eigen::Matrix<double, 5, 5> JtJ = Eigen::Matrix<double, 5, 5>::Zero();
     Eigen::Matrix<double, 5, 1> Jtr = Eigen::Matrix<double, 5, 1>::Zero();
     for (const int i : inliers) {
-      const Eigen::Vector3d w = points[i].getVector3fMap().cast<double>() - c;
-      const double sAxis = a.dot(w);
-      const Eigen::Vector3d rho = w - sAxis * a;
-      const double d = rho.norm();
-      if (!(d > 0))
+      const auto res = cylinderResidual(points[i].getVector3fMap().cast<double>(), c, a, R, f1, f2);
+      if (!res)
         continue;
-      const Eigen::Vector3d u = rho / d;
-      Eigen::Matrix<double, 5, 1> J;
-      J << -u.dot(f1), -u.dot(f2), -sAxis * u.dot(f1), -sAxis * u.dot(f2), -1.0;
-      JtJ.selfadjointView<Eigen::Lower>().rankUpdate(J);
-      Jtr += J * (d - R);
+      JtJ.selfadjointView<Eigen::Lower>().rankUpdate(res->J);
+      Jtr += res->J * res->r;
     }
     const Eigen::LDLT<Eigen::Matrix<double, 5, 5>> solver(JtJ.selfadjointView<Eigen::Lower>());
     if (solver.info() != Eigen::Success)
@@ -227,25 +252,15 @@ void setCylinderCovariance(BoreAxis &b, const Cloud &points, const std::vector<i
   const int n = static_cast<int>(inliers.size());
   if (n <= 5)
     return;
-  Eigen::Vector3d f1 = Eigen::Vector3d::UnitX() - a.x() * a;
-  if (f1.norm() < 1e-3)
-    f1 = Eigen::Vector3d::UnitY() - a.y() * a;
-  f1.normalize();
-  const Eigen::Vector3d f2 = a.cross(f1);
+  const auto [f1, f2] = axisNormalBasis(a);
   Eigen::Matrix<double, 5, 5> information = Eigen::Matrix<double, 5, 5>::Zero();
   double sum = 0;
   for (int i : inliers) {
-    const Eigen::Vector3d w = points[i].getVector3fMap().cast<double>() - c;
-    const double s = a.dot(w);
-    const Eigen::Vector3d rho = w - s * a;
-    const double d = rho.norm();
-    if (!(d > 0))
+    const auto res = cylinderResidual(points[i].getVector3fMap().cast<double>(), c, a, b.radius, f1, f2);
+    if (!res)
       continue;
-    const Eigen::Vector3d u = rho / d;
-    Eigen::Matrix<double, 5, 1> J;
-    J << -u.dot(f1), -u.dot(f2), -s * u.dot(f1), -s * u.dot(f2), -1.0;
-    information += J * J.transpose();
-    sum += (d - b.radius) * (d - b.radius);
+    information += res->J * res->J.transpose();
+    sum += res->r * res->r;
   }
   const Eigen::Matrix<double, 5, 5> inverse = information.inverse();
   if (!inverse.allFinite())
