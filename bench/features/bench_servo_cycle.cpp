@@ -5,6 +5,8 @@
 // Prints Google Benchmark's table, then each time as a ratio of the PBVS baseline measured in the same run.
 #include <benchmark/benchmark.h>
 
+#include "support/BenchReport.h"
+
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -116,41 +118,27 @@ BENCHMARK(BM_PointToPlane_vpServo_5x6);
 BENCHMARK(BM_PointToPlane_direct_5x5);
 BENCHMARK(BM_PointToPlane_fixed_size_5x6);
 
-//! Keeps each benchmark's time per iteration to print the ratios after the table.
-class RatioReporter : public benchmark::ConsoleReporter
+//! Each time as a ratio of ViSP's PBVS cycle measured in the same run.
+void printRatios(const p2pvs::bench::TimesReporter &reporter)
 {
-public:
-  void ReportRuns(const std::vector<Run> &runs) override
-  {
-    for (const Run &r : runs)
-      if (r.run_type == Run::RT_Iteration)
-        m_ns[r.benchmark_name()] = r.GetAdjustedRealTime();
-    ConsoleReporter::ReportRuns(runs);
-  }
-  void print() const
-  {
-    const auto base = m_ns.find("BM_PBVS_baseline");
-    if (base == m_ns.end())
-      return;
-    std::cout << "\nper-cycle time as a ratio of ViSP's PBVS cycle (" << std::fixed << std::setprecision(2)
-              << base->second / 1000 << " us, the same run):\n";
-    for (const auto &kv : m_ns)
-      std::cout << "  " << std::left << std::setw(32) << kv.first << std::right << std::setw(8)
-                << kv.second / base->second << "x  (" << kv.second / 1000 << " us)\n";
-  }
-
-private:
-  std::map<std::string, double> m_ns;
-};
+  const p2pvs::bench::BenchTimes *base = reporter.find("BM_PBVS_baseline");
+  if (!base)
+    return;
+  std::cout << "\nper-cycle time as a ratio of ViSP's PBVS cycle (" << std::fixed << std::setprecision(2)
+            << base->real / 1000 << " us, the same run):\n";
+  for (const auto &[name, t] : reporter.times())
+    std::cout << "  " << std::left << std::setw(32) << name << std::right << std::setw(8) << t.real / base->real
+              << "x  (" << t.real / 1000 << " us)\n";
+}
 
 } // namespace
 
 int main(int argc, char **argv)
 {
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
+  p2pvs::bench::TimesReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  reporter.print();
+  printRatios(reporter);
   benchmark::Shutdown();
   return 0;
 }

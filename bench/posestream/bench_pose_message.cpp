@@ -5,8 +5,9 @@
 // table, then the ratios of CPU times.
 #include <benchmark/benchmark.h>
 
+#include "support/BenchReport.h"
+
 #include <cstdlib>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -90,39 +91,28 @@ void BM_Write(benchmark::State &state)
 }
 BENCHMARK(BM_Write);
 
-class RatioReporter : public benchmark::ConsoleReporter
+//! The ratios of CPU times to the two baselines of the same run.
+void printRatios(const p2pvs::bench::TimesReporter &reporter)
 {
-public:
-  void ReportRuns(const std::vector<Run> &runs) override
-  {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run &r : runs)
-      m_cpu[r.benchmark_name()] = r.GetAdjustedCPUTime();
-  }
-  void Finalize() override
-  {
-    ConsoleReporter::Finalize();
-    const double floor = m_cpu["BM_Baseline_strtod8"], json = m_cpu["BM_Baseline_nlohmann"];
-    std::cout << std::fixed << std::setprecision(2) << "\nCPU time against strtod on the 8 numbers / against "
-              << "nlohmann::json::parse:\n";
-    for (const auto &[name, t] : m_cpu)
-      std::cout << "  " << std::left << std::setw(24) << name << " x" << t / floor << "  /  x" << t / json << "\n";
-    std::ifstream load("/proc/loadavg");
-    std::string line;
-    std::getline(load, line);
-    std::cout << "load average after: " << line << "\n";
-  }
-
-private:
-  std::map<std::string, double> m_cpu;
-};
+  const p2pvs::bench::BenchTimes *floor = reporter.find("BM_Baseline_strtod8"),
+                                 *json = reporter.find("BM_Baseline_nlohmann");
+  if (!floor || !json)
+    return;
+  std::cout << std::fixed << std::setprecision(2) << "\nCPU time against strtod on the 8 numbers / against "
+            << "nlohmann::json::parse:\n";
+  for (const auto &[name, t] : reporter.times())
+    std::cout << "  " << std::left << std::setw(24) << name << " x" << t.cpu / floor->cpu << "  /  x"
+              << t.cpu / json->cpu << "\n";
+  std::cout << "load average after: " << p2pvs::bench::loadAverage() << "\n";
+}
 
 } // namespace
 
 int main(int argc, char **argv)
 {
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
+  p2pvs::bench::TimesReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
+  printRatios(reporter);
   return 0;
 }

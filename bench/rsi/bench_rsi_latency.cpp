@@ -16,6 +16,9 @@
 #include <string>
 #include <thread>
 
+#include "LatencyReport.h"
+#include "support/BenchReport.h"
+
 #include <p2pvs/rsi/RsiEndpoint.h>
 #include <p2pvs/rsi/SimulatedController.h>
 
@@ -24,19 +27,8 @@ using namespace p2pvs::rsi;
 namespace
 {
 
-std::string loadAverage()
-{
-  std::ifstream in("/proc/loadavg");
-  std::string line;
-  std::getline(in, line);
-  return line;
-}
-
-void printSummary(const char *what, const DurationSummary &d)
-{
-  std::printf("  %-34s p50 %8.1f us   p99 %8.1f us   max %9.1f us   (n=%llu)\n", what, d.p50 * 1e6, d.p99 * 1e6,
-              d.max * 1e6, static_cast<unsigned long long>(d.count));
-}
+using p2pvs::bench::loadAverage;
+using p2pvs::bench::printLatency;
 
 std::unique_ptr<SimulatedController> openController(std::uint64_t cycles)
 {
@@ -136,15 +128,15 @@ int main(int argc, char **argv)
                   : served.realtime.message.c_str());
   std::printf("\n%llu cycles of 4 ms on loopback\n", static_cast<unsigned long long>(cycles));
   std::printf("endpoint (parse, trivial correction, write):\n");
-  printSummary("receive to reply sent", s.latency);
-  printSummary("controller round trip", run.statistics.roundTrip);
-  printSummary("period jitter |T - 4 ms|", s.jitter);
+  printLatency("receive to reply sent", s.latency);
+  printLatency("controller round trip", run.statistics.roundTrip);
+  printLatency("period jitter |T - 4 ms|", s.jitter);
   std::printf("  late cycles at the controller: %llu of %llu; replies later than %.1f ms: %llu; missed cycles: %llu\n",
               static_cast<unsigned long long>(run.statistics.lateCycles),
               static_cast<unsigned long long>(run.statistics.cycles), e.lateReplyAfter * 1e3,
               static_cast<unsigned long long>(s.lateReplies), static_cast<unsigned long long>(s.missedCycles));
   std::printf("baseline (bare UDP echo, no parsing):\n");
-  printSummary("controller round trip", baseline.roundTrip);
+  printLatency("controller round trip", baseline.roundTrip);
   std::printf("  late cycles at the controller: %llu of %llu\n", static_cast<unsigned long long>(baseline.lateCycles),
               static_cast<unsigned long long>(baseline.cycles));
   if (baseline.roundTrip.p50 > 0)

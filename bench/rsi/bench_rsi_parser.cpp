@@ -5,6 +5,8 @@
 // times.
 #include <benchmark/benchmark.h>
 
+#include "support/BenchReport.h"
+
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -92,34 +94,22 @@ void BM_WriteSensorReply(benchmark::State &state)
 }
 BENCHMARK(BM_WriteSensorReply);
 
-//! Keeps each benchmark's time per iteration to print ratios after the table.
-class RatioReporter : public benchmark::ConsoleReporter
-{
-public:
-  std::map<std::string, std::pair<double, double>> ns; // CPU, wall
-  void ReportRuns(const std::vector<Run> &runs) override
-  {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run &r : runs)
-      ns[r.benchmark_name()] = {r.GetAdjustedCPUTime(), r.GetAdjustedRealTime()};
-  }
-};
-
 } // namespace
 
 int main(int argc, char **argv)
 {
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
+  p2pvs::bench::TimesReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   // CPU time: on a machine shared with other work the wall time also counts the time the thread waited.
-  const double base = reporter.ns["BM_Baseline_strtod24"].first;
-  if (base > 0) {
+  const p2pvs::bench::BenchTimes *base = reporter.find("BM_Baseline_strtod24");
+  if (base && base->cpu > 0) {
     std::cout << "\nCPU time per call, and its ratio to strtod of the controller telegram's 24 numbers (same run):\n";
-    for (const auto &[name, t] : reporter.ns)
+    for (const auto &[name, t] : reporter.times())
       std::cout << "  " << std::left << std::setw(30) << name << std::right << std::setw(8) << std::fixed
-                << std::setprecision(0) << t.first << " ns CPU " << std::setw(8) << t.second << " ns wall  "
-                << std::setprecision(2) << t.first / base << "x\n";
+                << std::setprecision(0) << t.cpu << " ns CPU " << std::setw(8) << t.real << " ns wall  "
+                << std::setprecision(2) << t.cpu / base->cpu << "x\n";
   }
+  std::cout << "load average after: " << p2pvs::bench::loadAverage() << "\n";
   return 0;
 }

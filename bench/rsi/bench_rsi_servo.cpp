@@ -21,10 +21,13 @@
 #include <string>
 #include <thread>
 
+#include "LatencyReport.h"
+#include "support/BenchReport.h"
 #include <p2pvs/config/ServoConfig.h>
 #include <p2pvs/loop/Rig.h>
 #include <p2pvs/loop/RsiPose.h>
 #include <p2pvs/loop/ServoLoop.h>
+
 #include <p2pvs/rsi/DurationHistogram.h>
 #include <p2pvs/rsi/Realtime.h>
 #include <p2pvs/rsi/SimulatedController.h>
@@ -34,19 +37,8 @@ using namespace p2pvs;
 namespace
 {
 
-std::string loadAverage()
-{
-  std::ifstream in("/proc/loadavg");
-  std::string line;
-  std::getline(in, line);
-  return line;
-}
-
-void printSummary(const char *what, const rsi::DurationSummary &d)
-{
-  std::printf("  %-40s p50 %8.1f us   p99 %8.1f us   max %9.1f us   (n=%llu)\n", what, d.p50 * 1e6, d.p99 * 1e6,
-              d.max * 1e6, static_cast<unsigned long long>(d.count));
-}
+using p2pvs::bench::loadAverage;
+using p2pvs::bench::printLatency;
 
 int g_fifo = 0;
 
@@ -187,17 +179,17 @@ int main(int argc, char **argv)
   const rsi::DurationSummary floor = runTimerAlone(spec.tau, cycles);
   std::printf("baseline, the machine: a thread woken every %.1f ms and doing nothing else; load %s\n", 1000 * spec.tau,
               loadAverage().c_str());
-  printSummary("wake-up later than the tick", floor);
+  printLatency("wake-up later than the tick", floor);
 
   const rsi::LinkStatistics bare = runBareEndpoint(spec, cycles);
   std::printf("baseline, the endpoint alone (zero correction); load %s\n", loadAverage().c_str());
-  printSummary("receive -> reply sent", bare.latency);
+  printLatency("receive -> reply sent", bare.latency);
 
   spec.camera = IdealCameraSpec{};
   const rsi::LinkStatistics ideal = runServo(spec, cycles);
   std::printf("servo loop, ideal camera; load %s\n", loadAverage().c_str());
-  printSummary("receive -> reply sent", ideal.latency);
-  printSummary("telegram period", ideal.period);
+  printLatency("receive -> reply sent", ideal.latency);
+  printLatency("telegram period", ideal.period);
   std::printf("  late replies %llu, controller's Delay +%llu, p99 ratio to the baseline %.2f\n",
               static_cast<unsigned long long>(ideal.lateReplies),
               static_cast<unsigned long long>(ideal.controllerDelayIncrease()), ideal.latency.p99 / bare.latency.p99);
@@ -206,8 +198,8 @@ int main(int argc, char **argv)
     spec.camera = D435CameraSpec{};
     const rsi::LinkStatistics d = runServo(spec, cycles);
     std::printf("servo loop, D435 camera (render + detection on the vision thread); load %s\n", loadAverage().c_str());
-    printSummary("receive -> reply sent", d.latency);
-    printSummary("telegram period", d.period);
+    printLatency("receive -> reply sent", d.latency);
+    printLatency("telegram period", d.period);
     std::printf("  late replies %llu, controller's Delay +%llu, p99 ratio to the baseline %.2f\n",
                 static_cast<unsigned long long>(d.lateReplies),
                 static_cast<unsigned long long>(d.controllerDelayIncrease()), d.latency.p99 / bare.latency.p99);

@@ -16,6 +16,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "support/BenchReport.h"
+
 #include <p2pvs/sim/D435.h>
 #include <p2pvs/sim/OsmesaRenderer.h>
 
@@ -200,38 +202,27 @@ BENCHMARK(BM_IdealDepthAndColour)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SensorModelOnly)->DenseRange(StartWhole, GoalWindow)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_D435Frame)->DenseRange(StartWhole, GoalWindow)->Unit(benchmark::kMillisecond);
 
-//! Prints as usual and keeps each benchmark's real time for the ratios.
-class RatioReporter : public benchmark::ConsoleReporter
-{
-public:
-  std::map<std::string, double> ms, cpuMs;
-  void ReportRuns(const std::vector<Run> &runs) override
-  {
-    for (const Run &r : runs)
-      if (r.run_type == Run::RT_Iteration) {
-        ms[r.benchmark_name()] = r.GetAdjustedRealTime(); // in the benchmark's unit, ms here
-        cpuMs[r.benchmark_name()] = r.GetAdjustedCPUTime();
-      }
-    ConsoleReporter::ReportRuns(runs);
-  }
-};
-
 } // namespace
 
 int main(int argc, char **argv)
 {
   setenv("LP_NUM_THREADS", "0", 0);
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
+  p2pvs::bench::TimesReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::map<std::string, double> cpuMs, wallMs; // in the benchmarks' unit, ms
+  for (const auto &[name, t] : reporter.times()) {
+    cpuMs[name] = t.cpu;
+    wallMs[name] = t.real;
+  }
   {
     OsmesaRenderer probe(view().scene, d435Camera());
     std::printf("\nrenderer: %s, LP_NUM_THREADS=%s\n", probe.glRenderer().c_str(), std::getenv("LP_NUM_THREADS"));
   }
   // CPU time is the per-core cost even when other processes share the core; wall time is what a caller waits.
-  for (auto *times : {&reporter.cpuMs, &reporter.ms}) {
+  for (auto *times : {&cpuMs, &wallMs}) {
     auto &t = *times;
-    const char *kind = times == &reporter.cpuMs ? "CPU" : "wall";
+    const char *kind = times == &cpuMs ? "CPU" : "wall";
     const auto has = [&](const char *name) { return t.count(name) > 0; };
     const auto ms = [&](const char *bench, int coverage) {
       return t[std::string(bench) + "/" + std::to_string(coverage)];

@@ -7,4 +7,4 @@ find_package(PCL REQUIRED COMPONENTS common sample_consensus segmentation featur
 add_executable(bench_hole_detector bench_hole_detector.cpp ${PROJECT_SOURCE_DIR}/test/vision/support/SyntheticDepth.cpp)
 target_include_directories(bench_hole_detector PRIVATE ${PROJECT_SOURCE_DIR}/test/vision)
 target_include_directories(bench_hole_detector SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_link_libraries(bench_hole_detector PRIVATE p2pvs_vision ${PCL_LIBRARIES} benchmark::benchmark)
+target_link_libraries(bench_hole_detector PRIVATE p2pvs_vision ${PCL_LIBRARIES} p2pvs_bench_support)

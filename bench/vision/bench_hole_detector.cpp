@@ -8,6 +8,8 @@
 // frame's BM_HoleDetector, measured in the same run. For one core: taskset -c 0 bench_hole_detector.
 #include <benchmark/benchmark.h>
 
+#include "support/BenchReport.h"
+
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -238,39 +240,26 @@ BENCHMARK(BM_HoleDetectorWindow)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HoleDetectorWindowNoBoreFit)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NaivePipeline)->Unit(benchmark::kMillisecond)->Iterations(2);
 
-class RatioReporter : public benchmark::ConsoleReporter
+//! Each time, and as a ratio of the detector's measured in the same run.
+void printRatios(const p2pvs::bench::TimesReporter &reporter)
 {
-public:
-  void ReportRuns(const std::vector<Run> &runs) override
-  {
-    for (const Run &r : runs)
-      if (r.run_type == Run::RT_Iteration)
-        m_ms[r.benchmark_name()] = r.GetAdjustedRealTime(); // in the benchmark's unit, ms
-    ConsoleReporter::ReportRuns(runs);
+  std::cout << std::fixed << std::setprecision(2) << "\nms per 848x480 frame at 0.6 m, and as a ratio of the "
+            << "detector (> 1: slower than the detector)\n";
+  const p2pvs::bench::BenchTimes *detector = reporter.find("BM_HoleDetector");
+  for (const auto &[name, t] : reporter.times()) {
+    std::cout << "  " << std::left << std::setw(28) << name << std::right << std::setw(10) << t.real << " ms";
+    if (detector)
+      std::cout << std::setw(10) << t.real / detector->real << "x";
+    const auto a = g_accuracy.find(name);
+    if (a != g_accuracy.end())
+      std::cout << "   centre error " << a->second.first << " mm, axis error " << a->second.second << " deg";
+    std::cout << "\n";
   }
-  void print() const
-  {
-    std::cout << std::fixed << std::setprecision(2) << "\nms per 848x480 frame at 0.6 m, and as a ratio of the "
-              << "detector (> 1: slower than the detector)\n";
-    const auto detector = m_ms.find("BM_HoleDetector");
-    for (const auto &kv : m_ms) {
-      std::cout << "  " << std::left << std::setw(28) << kv.first << std::right << std::setw(10) << kv.second << " ms";
-      if (detector != m_ms.end())
-        std::cout << std::setw(10) << kv.second / detector->second << "x";
-      const auto a = g_accuracy.find(kv.first);
-      if (a != g_accuracy.end())
-        std::cout << "   centre error " << a->second.first << " mm, axis error " << a->second.second << " deg";
-      std::cout << "\n";
-    }
-    const auto window = m_ms.find("BM_HoleDetectorWindow");
-    if (detector != m_ms.end() && window != m_ms.end())
-      std::cout << "search window (3 diameters, servo's case) vs full frame: " << window->second << " ms vs "
-                << detector->second << " ms per frame, " << detector->second / window->second << "x faster\n";
-  }
-
-private:
-  std::map<std::string, double> m_ms;
-};
+  const p2pvs::bench::BenchTimes *window = reporter.find("BM_HoleDetectorWindow");
+  if (detector && window)
+    std::cout << "search window (3 diameters, servo's case) vs full frame: " << window->real << " ms vs "
+              << detector->real << " ms per frame, " << detector->real / window->real << "x faster\n";
+}
 
 } // namespace
 
@@ -279,9 +268,9 @@ int main(int argc, char **argv)
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   benchmark::Initialize(&argc, argv);
   frames();
-  RatioReporter reporter;
+  p2pvs::bench::TimesReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  reporter.print();
+  printRatios(reporter);
   benchmark::Shutdown();
   return 0;
 }

@@ -5,12 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "PoseMessageMutator.h"
 #include "PoseMessageProperties.h"
+#include "support/FuzzCorpus.h"
 #include <p2pvs/posestream/PoseMessage.h>
 
 using namespace p2pvs::posestream;
@@ -20,15 +18,7 @@ namespace
 
 std::vector<std::string> corpus()
 {
-  std::vector<std::string> seeds;
-  for (const auto &entry : std::filesystem::directory_iterator("test/posestream/fuzz_corpus")) {
-    std::ifstream in(entry.path(), std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    seeds.push_back(ss.str());
-  }
-  std::sort(seeds.begin(), seeds.end()); // directory order is not fixed: the run must be
-  return seeds;
+  return p2pvs::test::readFuzzCorpus("test/posestream/fuzz_corpus");
 }
 
 } // namespace

@@ -3,12 +3,9 @@
 // mutated real telegrams never crash them, and what they accept satisfies TelegramProperties.h.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
 #include "TelegramMutator.h"
 #include "TelegramProperties.h"
+#include "support/FuzzCorpus.h"
 
 using namespace p2pvs::rsi;
 
@@ -17,15 +14,7 @@ namespace
 
 std::vector<std::string> corpus()
 {
-  std::vector<std::string> seeds;
-  for (const auto &entry : std::filesystem::directory_iterator("test/rsi/fuzz_corpus")) {
-    std::ifstream in(entry.path(), std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    seeds.push_back(ss.str());
-  }
-  std::sort(seeds.begin(), seeds.end()); // directory order is not fixed: the run must be
-  return seeds;
+  return p2pvs::test::readFuzzCorpus("test/rsi/fuzz_corpus");
 }
 
 } // namespace
