@@ -248,3 +248,84 @@ TEST(OsmesaRenderer, OneRendererPerThreadRunsInParallel)
   for (int k = 0; k < 4; ++k)
     EXPECT_NEAR(seen[k], 0.5 + 0.25 * k, 0.5e-3) << "worker " << k;
 }
+
+namespace
+{
+//! Pixels where a culled frame differs from the full one, and those of them where the full frame read no depth.
+struct CullDiff {
+  size_t differ = 0, fullSawBackFace = 0;
+};
+CullDiff cullDiff(const IdealFrame &full, const IdealFrame &culled)
+{
+  CullDiff d;
+  for (size_t i = 0; i < full.depth.size(); ++i)
+    if (full.depth[i] != culled.depth[i] || full.rgb[3 * i] != culled.rgb[3 * i] ||
+        full.rgb[3 * i + 1] != culled.rgb[3 * i + 1] || full.rgb[3 * i + 2] != culled.rgb[3 * i + 2]) {
+      ++d.differ;
+      d.fullSawBackFace += full.depth[i] == 0.0f && culled.depth[i] > 0.0f;
+    }
+  return d;
+}
+} // namespace
+
+TEST(OsmesaRenderer, CullingBackFacesKeepsThePictureOfClosedShapesSeenFromOutside)
+{
+  // A box and a tilted cylinder before the wall, seen from outside: a culled render is the full one pixel for pixel,
+  // depth and colour, whole and in a window, but where the full render let a back face win a depth tie along a
+  // silhouette (it reads no depth there, black): a few pixels, where the culled one sees the front face.
+  Scene s = wallScene(true);
+  Primitive box, cyl;
+  box.wMp = vpHomogeneousMatrix(0.08, -0.05, -0.3, 0.3, 0.4, 0.1);
+  box.sizeX = 0.1;
+  box.sizeY = 0.06;
+  box.sizeZ = 0.2;
+  cyl.shape = Primitive::Shape::Cylinder;
+  cyl.wMp = vpHomogeneousMatrix(-0.1, 0.04, -0.2, 0.2, 0.9, 0);
+  cyl.sizeX = cyl.sizeY = 0.05;
+  cyl.sizeZ = 0.3;
+  s.extras = {box, cyl};
+  const CameraModel cam = d435Camera();
+  OsmesaRenderer all(s, cam), culled(s, cam, FaceCulling::backFaces);
+  for (const vpHomogeneousMatrix &wMc : {facing(1.0), facing(0.8, 0.05, -0.03, 0.1, 0.2)}) {
+    const IdealFrame a = all.render(wMc, true), b = culled.render(wMc, true);
+    size_t onShapes = 0;
+    for (size_t i = 0; i < a.depth.size(); ++i)
+      onShapes += a.depth[i] > 0 && a.depth[i] < 0.95f;
+    EXPECT_GT(onShapes, 2000u) << "the test needs the shapes in the picture";
+    const CullDiff d = cullDiff(a, b);
+    EXPECT_EQ(d.differ, d.fullSawBackFace);
+    EXPECT_LT(d.differ, onShapes / 200);
+    const ImageWindow w{200, 100, 300, 250};
+    IdealFrame aw, bw;
+    all.render(wMc, w, aw, true);
+    culled.render(wMc, w, bw, true);
+    const CullDiff dw = cullDiff(aw, bw);
+    EXPECT_EQ(dw.differ, dw.fullSawBackFace);
+    EXPECT_LE(dw.differ, d.differ);
+  }
+  // A camera 1 cm before a face of the box, looking in: the near plane clips that face, and the box's far side is
+  // seen from behind. All faces drawn, that reads no depth; culled, the wall behind shows: the option is no no-op.
+  const vpHomogeneousMatrix atFace = box.wMp * vpHomogeneousMatrix(0, 0, -0.5 * box.sizeZ - 0.01, 0, 0, 0);
+  ASSERT_FALSE(insideSolid(s, atFace.getTranslationVector()));
+  const IdealFrame a = all.render(atFace, false), b = culled.render(atFace, false);
+  EXPECT_EQ(depthAt(a, 424, 240), 0.0f);
+  EXPECT_GT(depthAt(b, 424, 240), 0.05f);
+}
+
+TEST(OsmesaRenderer, DepthAndColourRendersOfTwoRenderersInterleaveUnchanged)
+{
+  // One renderer's depth-only frames between another's colour frames (the loop's sensor and the video's views):
+  // each reads what it reads alone.
+  OsmesaRenderer depthOnly(wallScene(true), d435Camera()),
+      coloured(wallScene(true), d435Camera(D435Mode::Depth640x480));
+  const vpHomogeneousMatrix p = facing(0.7, 0.02, 0.01, 0.05, -0.04), q = facing(1.1, -0.03, 0.02, -0.1, 0.05);
+  const IdealFrame d0 = depthOnly.render(p, false), c0 = coloured.render(q, true);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_TRUE(coloured.render(q, true).rgb == c0.rgb);
+    EXPECT_TRUE(depthOnly.render(p, false).depth == d0.depth);
+  }
+  OsmesaRenderer alone(wallScene(true), d435Camera(D435Mode::Depth640x480));
+  const IdealFrame c1 = alone.render(q, true);
+  EXPECT_TRUE(c1.rgb == c0.rgb);
+  EXPECT_TRUE(c1.depth == c0.depth);
+}

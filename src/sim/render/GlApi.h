@@ -23,6 +23,8 @@ namespace p2pvs
   X(void, StencilFuncSeparate, (GLenum, GLenum, GLint, GLuint))                                                        \
   X(void, StencilOp, (GLenum, GLenum, GLenum))                                                                         \
   X(void, FrontFace, (GLenum))                                                                                         \
+  X(void, CullFace, (GLenum))                                                                                          \
+  X(void, DrawBuffer, (GLenum))                                                                                        \
   X(void, MatrixMode, (GLenum))                                                                                        \
   X(void, LoadIdentity, ())                                                                                            \
   X(void, LoadMatrixd, (const GLdouble *))                                                                             \

@@ -73,6 +73,7 @@ struct OsmesaRenderer::Impl {
   std::vector<std::uint8_t> rgba;
   std::vector<GLuint> rawDepth;
   GLuint staticList = 0, boxList = 0, cylinderList = 0;
+  FaceCulling culling = FaceCulling::none;
 
   void makeCurrent()
   {
@@ -110,6 +111,10 @@ struct OsmesaRenderer::Impl {
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
     gl.FrontFace(GL_CW);
+    if (culling == FaceCulling::backFaces) {
+      gl.CullFace(GL_BACK);
+      gl.Enable(GL_CULL_FACE);
+    }
     gl.ShadeModel(GL_SMOOTH);
     gl.Enable(GL_NORMALIZE); // primitives are scaled unit meshes
     gl.Enable(GL_LIGHTING);
@@ -174,13 +179,15 @@ struct OsmesaRenderer::Impl {
   }
 };
 
-OsmesaRenderer::OsmesaRenderer(const Scene &scene, const CameraModel &camera) : m(std::make_unique<Impl>())
+OsmesaRenderer::OsmesaRenderer(const Scene &scene, const CameraModel &camera, FaceCulling culling)
+    : m(std::make_unique<Impl>())
 {
   validate(scene);
   if (camera.width == 0 || camera.height == 0)
     throw std::invalid_argument("renderer: empty image size");
   m->scene = scene;
   m->camera = camera;
+  m->culling = culling;
   m->rgba.resize(4u * camera.width * camera.height);
   m->rawDepth.resize(static_cast<size_t>(camera.width) * camera.height);
   m->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
@@ -270,8 +277,11 @@ void OsmesaRenderer::render(const vpHomogeneousMatrix &wMc, const ImageWindow &a
     gl.Scissor(static_cast<GLint>(r.u0), static_cast<GLint>(r.v0), static_cast<GLsizei>(r.width),
                static_cast<GLsizei>(r.height));
   }
-  // Without colour, no colour is written, and no lighting computed: depth and stencil alone.
+  // Without colour, no colour is written, and no lighting computed: depth and stencil alone. No colour buffer is
+  // drawn to either: OSMesa then has no colour to copy into its buffer when another renderer's context is made
+  // current (a copy of the whole frame at every switch).
   const GLboolean colour = withColour ? GL_TRUE : GL_FALSE;
+  gl.DrawBuffer(withColour ? GL_FRONT : GL_NONE);
   gl.ColorMask(colour, colour, colour, colour);
   if (withColour)
     gl.Enable(GL_LIGHTING);
@@ -279,31 +289,36 @@ void OsmesaRenderer::render(const vpHomogeneousMatrix &wMc, const ImageWindow &a
     gl.Disable(GL_LIGHTING);
   gl.ClearColor(0.55f, 0.65f, 0.75f, 1.0f);
   gl.ClearDepth(1.0);
+  // A scissored clear is drawn as a quad through the fragment pipeline; with colour, clearing the whole frame
+  // costs less (llvmpipe clears whole tiles), and the window's pixels are cleared alike.
+  if (withColour && !whole)
+    gl.Disable(GL_SCISSOR_TEST);
   gl.Clear((withColour ? GL_COLOR_BUFFER_BIT : 0) | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  if (withColour && !whole)
+    gl.Enable(GL_SCISSOR_TEST);
   GLdouble view[16];
   toGl(wMc.inverse(), view);
   gl.LoadMatrixd(view);
   gl.CallList(m->staticList);
   for (const Primitive &p : m->scene.extras)
     m->drawPrimitive(p);
-  // glFinish has OSMesa copy the whole colour buffer into rgba; the depth read-back waits for the drawing itself.
-  if (withColour)
-    gl.Finish();
+  // The window's colour straight into out.rgb (GL drops the alpha), rather than glFinish's copy of the whole frame
+  // into the OSMesa buffer: the read-back waits for the drawing itself.
+  if (withColour) {
+    gl.PixelStorei(GL_PACK_ROW_LENGTH, static_cast<GLint>(W));
+    gl.ReadPixels(static_cast<GLint>(r.u0), static_cast<GLint>(r.v0), static_cast<GLsizei>(r.width),
+                  static_cast<GLsizei>(r.height), GL_RGB, GL_UNSIGNED_BYTE,
+                  out.rgb.data() + 3 * (static_cast<size_t>(r.v0) * W + r.u0));
+    gl.PixelStorei(GL_PACK_ROW_LENGTH, 0);
+  }
   gl.ReadPixels(static_cast<GLint>(r.u0), static_cast<GLint>(r.v0), static_cast<GLsizei>(r.width),
                 static_cast<GLsizei>(r.height), GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, m->rawDepth.data());
   if (!whole)
     gl.Disable(GL_SCISSOR_TEST);
 
-  const std::uint8_t *rgba = m->rgba.data();
   for (unsigned int v = r.v0; v < r.v1(); ++v) {
     const size_t first = static_cast<size_t>(v) * W + r.u0;
     depthRow(m->rawDepth.data() + static_cast<size_t>(v - r.v0) * r.width, r.width, out.depth.data() + first);
-    if (withColour)
-      for (size_t i = first; i < first + r.width; ++i) {
-        out.rgb[3 * i] = rgba[4 * i];
-        out.rgb[3 * i + 1] = rgba[4 * i + 1];
-        out.rgb[3 * i + 2] = rgba[4 * i + 2];
-      }
   }
 }
 

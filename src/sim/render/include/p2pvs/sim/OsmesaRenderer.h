@@ -13,6 +13,16 @@ namespace p2pvs
 {
 
 /*!
+  Which faces a renderer draws. A pixel whose nearest face is seen from behind looks from inside matter: with every
+  face drawn it reads depth 0 (and black), which the sensor needs. A scene of closed shapes seen from outside never
+  shows a back face nearest, and then skipping them gives the same picture for about half the rasterising.
+*/
+enum class FaceCulling {
+  none,     //!< every face is drawn
+  backFaces //!< faces seen from behind are not drawn: for closed shapes seen from outside only
+};
+
+/*!
   Renders a Scene offscreen on the CPU (OSMesa, llvmpipe): colour and exact metric depth from any camera pose.
   The static part of the scene is meshed once, at construction; extras (a robot's links) are unit meshes drawn
   with their current poses. One renderer is used by one thread at a time; several may coexist, in one thread or
@@ -21,7 +31,7 @@ namespace p2pvs
 class OsmesaRenderer
 {
 public:
-  OsmesaRenderer(const Scene &scene, const CameraModel &camera);
+  OsmesaRenderer(const Scene &scene, const CameraModel &camera, FaceCulling culling = FaceCulling::none);
   ~OsmesaRenderer();
   OsmesaRenderer(const OsmesaRenderer &) = delete;
   OsmesaRenderer &operator=(const OsmesaRenderer &) = delete;
