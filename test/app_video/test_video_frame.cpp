@@ -220,6 +220,40 @@ TEST(VideoOutsideView, TheFittedViewpointShowsEveryPoint)
   EXPECT_LT(wMv[2][1], 0.0);
 }
 
+namespace
+{
+// The outside view against one render of the scene and the robot together: the same picture, but where that render
+// let one of the robot's back faces win a depth tie along a silhouette (it reads no depth there, and black): the
+// view culls the robot's back faces and shows the front face. Returns the pixels that differ.
+size_t expectOneRenderOfBoth(OutsideView &view, const Scene &scene, const CameraModel &cam,
+                             const std::vector<Primitive> &robot, cv::Mat &out)
+{
+  view.render(robot, out);
+  Scene both = scene;
+  both.extras = robot;
+  OsmesaRenderer one(both, cam);
+  const IdealFrame f = one.render(view.wMv(), true);
+  const cv::Mat want = colourToMat(f);
+  OsmesaRenderer sceneOnly(scene, cam);
+  const cv::Mat without = colourToMat(sceneOnly.render(view.wMv(), true));
+  const cv::Mat got = out.clone();
+  size_t differ = 0, atBackFace = 0;
+  for (int v = 0; v < want.rows; ++v)
+    for (int u = 0; u < want.cols; ++u)
+      if (want.at<cv::Vec3b>(v, u) != got.at<cv::Vec3b>(v, u)) {
+        ++differ;
+        atBackFace += f.depth[size_t(v) * f.width + size_t(u)] == 0.0f;
+      }
+  EXPECT_EQ(differ, atBackFace);
+  cv::Mat diff;
+  cv::compare(want.reshape(1), without.reshape(1), diff, cv::CMP_NE);
+  const int robotPixels = cv::countNonZero(diff);
+  EXPECT_GT(robotPixels, 300) << "the test needs the robot in the picture";
+  EXPECT_LT(differ, size_t(robotPixels / 200));
+  return differ;
+}
+} // namespace
+
 TEST(VideoOutsideView, TheRobotLaidOverTheKeptSceneIsOneRenderOfBoth)
 {
   const RunSpec c = loadRunSpecFile("config/paper_experiment.yaml");
@@ -234,19 +268,20 @@ TEST(VideoOutsideView, TheRobotLaidOverTheKeptSceneIsOneRenderOfBoth)
   for (const vpHomogeneousMatrix &shift : {vpHomogeneousMatrix(), vpHomogeneousMatrix(0.1, 0.05, 0.2, 0, 0, 0)}) {
     const std::vector<Primitive> tool =
         toolPrimitives(c.wMh * (c.initialCMh * shift).inverse(), c.wMh * (c.initialCMh * shift).inverse() * c.cMt);
-    view.render(tool, out);
-    Scene both = scene;
-    both.extras = tool;
-    OsmesaRenderer one(both, cam);
-    const cv::Mat want = colourToMat(one.render(wMv, true));
-    OsmesaRenderer sceneOnly(scene, cam);
-    const cv::Mat without = colourToMat(sceneOnly.render(wMv, true));
-    cv::Mat diff;
-    cv::compare(want.reshape(1), out.clone().reshape(1), diff, cv::CMP_NE);
-    EXPECT_EQ(cv::countNonZero(diff), 0);
-    cv::compare(want.reshape(1), without.reshape(1), diff, cv::CMP_NE);
-    EXPECT_GT(cv::countNonZero(diff), 300) << "the test needs the robot in the picture";
+    expectOneRenderOfBoth(view, scene, cam, tool, out);
   }
+}
+
+TEST(VideoOutsideView, TheKr120LaidOverTheKeptSceneIsOneRenderOfBoth)
+{
+  const RunSpec c = loadRunSpecFile("config/paper_experiment_full.yaml");
+  const Rig rig = makeRig(c);
+  const Scene scene = videoScene(c, rig);
+  const CameraModel cam = pinholeCamera(704, 446, kOutsideFov);
+  const vpHomogeneousMatrix wMv = videoViewpoint(c, rig, scene, cam);
+  OutsideView view(scene, cam, wMv);
+  cv::Mat out(446, 704, CV_8UC3);
+  expectOneRenderOfBoth(view, scene, cam, robotPrimitives(rig, c.cMt), out);
 }
 
 TEST(VideoOutsideView, TheRobotsWindowHoldsEveryPixelItCovers)

@@ -107,7 +107,7 @@ Scene extrasOnly(const vpHomogeneousMatrix &wMv)
 } // namespace
 
 OutsideView::OutsideView(const Scene &scene, const CameraModel &camera, const vpHomogeneousMatrix &wMv)
-    : m_scene(withoutExtras(scene), camera), m_robot(extrasOnly(wMv), camera), m_wMv(wMv)
+    : m_scene(withoutExtras(scene), camera), m_robot(extrasOnly(wMv), camera, FaceCulling::backFaces), m_wMv(wMv)
 {
 }
 

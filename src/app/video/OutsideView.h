@@ -64,7 +64,9 @@ private:
   bool projectCorners(const std::vector<Primitive> &extras, std::vector<cv::Point2d> &uv) const;
   ImageWindow windowOf(bool inFront, const std::vector<cv::Point2d> &uv) const;
 
-  OsmesaRenderer m_scene, m_robot; //!< the scene without extras; nothing but the extras
+  //! The scene without extras; nothing but the extras, their back faces culled (closed shapes seen from outside: the
+  //! viewpoint is backed off from every one of them).
+  OsmesaRenderer m_scene, m_robot;
   vpHomogeneousMatrix m_wMv;
   IdealFrame m_background, m_frame;
   cv::Mat m_backgroundBgr; //!< m_background's colour, as the video wants it
