@@ -153,6 +153,32 @@ TEST(VideoFrame, NoMeasurementNoOverlay)
   }
 }
 
+TEST(VideoFrame, AFrameComposedIntoAGivenBufferIsTheComposersOwnPixelForPixel)
+{
+  // The recorder composes into the encoder's recycled buffers, which hold an older frame: every pixel must be
+  // drawn. Two composers given the same inputs, one into its own frame, one into buffers of random pixels.
+  const RunSpec c = loadRunSpecFile("config/paper_experiment_full.yaml");
+  const Rig rig = makeRig(c);
+  const Scene scene = videoScene(c, rig);
+  const vpHomogeneousMatrix wMv(0, 0, -3, 0, 0, 0);
+  FrameComposer own({640, 360}, c, scene, wMv, d435Camera(), "test"),
+      given({640, 360}, c, scene, wMv, d435Camera(), "test");
+  cv::RNG rng(7);
+  for (int k = 0; k < 3; ++k) {
+    CycleRecord r = recordAt(c, c.initialCMh, k != 1);
+    r.t = 0.5 + k;
+    r.e = vpColVector(5, 0.01 * (k + 1));
+    VideoFrameInput in;
+    in.record = &r;
+    in.robot = robotPrimitives(rig, c.cMt);
+    in.wMc = c.wMh * (c.initialCMh * vpHomogeneousMatrix(0.01 * k, 0, 0, 0, 0, 0)).inverse();
+    cv::Mat buffer(360, 640, CV_8UC3);
+    rng.fill(buffer, cv::RNG::UNIFORM, 0, 256);
+    given.compose(in, buffer);
+    EXPECT_EQ(cv::norm(own.compose(in), buffer, cv::NORM_INF), 0.0) << "frame " << k;
+  }
+}
+
 TEST(VideoFrame, TheDepthPanelShowsTheWallAndTheHole)
 {
   // Head-on at 0.6 m: the panel's centre sees into the bore (deeper, so redder), the corner the wall.

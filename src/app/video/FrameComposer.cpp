@@ -148,9 +148,17 @@ FrameComposer::~FrameComposer() = default;
 
 const cv::Mat &FrameComposer::compose(const VideoFrameInput &in)
 {
+  compose(in, m_frame);
+  return m_frame;
+}
+
+void FrameComposer::compose(const VideoFrameInput &in, cv::Mat &frame)
+{
+  CV_Assert(frame.size() == m_frame.size() && frame.type() == CV_8UC3);
+  m_out = frame; // a header: the panels below are views into the caller's frame
   const CycleRecord &r = *in.record;
   double t0 = threadCpuMs();
-  cv::Mat ov = m_frame(m_layout.outside);
+  cv::Mat ov = m_out(m_layout.outside);
   const InsertionCycle *ic =
       in.insertion && in.insertion->stage != InsertionStage::servo && m_config.insertion ? in.insertion : nullptr;
   m_showedInsertion = ic != nullptr;
@@ -184,7 +192,7 @@ const cv::Mat &FrameComposer::compose(const VideoFrameInput &in)
   }
   m_speed.add(r.t, {1000 * norm3(r.toolTwist, 0), 1000 * norm3(r.measuredTwist, 0)});
   m_turn.add(r.t, {vpMath::deg(norm3(r.toolTwist, 3)), vpMath::deg(norm3(r.measuredTwist, 3))});
-  cv::Mat e = m_frame(m_layout.errors), v = m_frame(m_layout.speed), w = m_frame(m_layout.turn);
+  cv::Mat e = m_out(m_layout.errors), v = m_out(m_layout.speed), w = m_out(m_layout.turn);
   if (ic)
     m_force.draw(e);
   else
@@ -194,10 +202,10 @@ const cv::Mat &FrameComposer::compose(const VideoFrameInput &in)
   drawStatus(r, ic);
   // Thin separators between the panels.
   for (const cv::Rect &p : {m_layout.outside, m_layout.camera, m_layout.status, m_layout.errors, m_layout.speed})
-    cv::rectangle(m_frame, p, cv::Scalar(120, 120, 120), 1);
+    cv::rectangle(m_out, p, cv::Scalar(120, 120, 120), 1);
   m_times.drawing += msSince(t0);
   ++m_times.frames;
-  return m_frame;
+  m_out = cv::Mat();
 }
 
 void FrameComposer::drawInsertion(const VideoFrameInput &in, cv::Mat &panel)
@@ -221,7 +229,7 @@ void FrameComposer::drawInsertion(const VideoFrameInput &in, cv::Mat &panel)
 void FrameComposer::drawCamera(const VideoFrameInput &in)
 {
   const CycleRecord &r = *in.record;
-  cv::Mat panel = m_frame(m_layout.camera);
+  cv::Mat panel = m_out(m_layout.camera);
   const CameraModel *cam = nullptr;
   if (in.depth && in.depthCamera && in.depth->window && m_sensor) {
     // The loop rendered its search window only: the rest from the composer's own D435 frame at the panel's size, at
@@ -269,7 +277,7 @@ void FrameComposer::drawCamera(const VideoFrameInput &in)
 
 void FrameComposer::drawStatus(const CycleRecord &r, const InsertionCycle *insertion)
 {
-  cv::Mat s = m_frame(m_layout.status);
+  cv::Mat s = m_out(m_layout.status);
   s.setTo(cv::Scalar(255, 255, 255));
   const double fs = std::clamp(s.rows / 260.0, 0.3, 0.55);
   int base = 0;

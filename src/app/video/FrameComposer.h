@@ -66,6 +66,9 @@ public:
 
   //! The frame for this input (BGR, frameSize); the reference stays valid until the next call.
   const cv::Mat &compose(const VideoFrameInput &in);
+  //! The same frame drawn into `frame` (BGR, frameSize, e.g. the encoder's next buffer): every pixel is drawn, none
+  //! of what it held is read.
+  void compose(const VideoFrameInput &in, cv::Mat &frame);
 
   const VideoLayout &layout() const { return m_layout; }
   //! The camera of the depth panel when the composer renders it itself (panel-sized intrinsics).
@@ -103,7 +106,8 @@ private:
   std::string m_title;
   Scene m_scene;
   VideoLayout m_layout;
-  cv::Mat m_frame;
+  cv::Mat m_frame; //!< compose(in)'s frame
+  cv::Mat m_out;   //!< the frame being composed
   std::unique_ptr<OutsideView> m_outside;
   CameraModel m_panelCamera;
   std::unique_ptr<OsmesaRenderer> m_cameraRenderer; //!< made on first use: not needed when the loop has frames

@@ -87,10 +87,13 @@ void VideoRecorder::observe(const CycleRecord &r, const DepthImage *depth, const
     in.depth = depth;
     in.depthCamera = depthCamera;
     in.insertion = insertion;
-    const cv::Mat &frame = m_composer->compose(in);
+    // Composed straight into the encoder's next buffer (recycled: no frame-sized allocation or copy per frame).
+    cv::Mat frame = m_encoder->buffer();
+    m_composer->compose(in, frame);
+    m_pending.push_back(frame);
     // A cycle longer than a frame period stands for every frame it spans.
-    for (; m_nextSample <= due; ++m_nextSample) {
-      cv::Mat copy = m_encoder->buffer(); // recycled: no frame-sized allocation per frame
+    for (++m_nextSample; m_nextSample <= due; ++m_nextSample) {
+      cv::Mat copy = m_encoder->buffer();
       frame.copyTo(copy);
       m_pending.push_back(std::move(copy));
     }
