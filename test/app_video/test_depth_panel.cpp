@@ -145,3 +145,30 @@ TEST(DepthPanel, AnIdealFrameIsPaintedAsItsDepthInMillimetres)
   painter.paint(mm, b);
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
 }
+
+TEST(DepthPanel, APanelInsideTheVideoFrameWritesNoPixelOutsideIt)
+{
+  // The panel is a view into the frame, its rows followed by the next panel's pixels: painting touches none of them.
+  DepthPainter painter(0.3, 1.4);
+  DepthImage depth;
+  depth.width = 90;
+  depth.height = 50;
+  std::mt19937 rng(3);
+  depth.mm.resize(size_t(depth.width) * depth.height);
+  for (auto &d : depth.mm)
+    d = rng() % 5 == 0 ? 0 : std::uint16_t(300 + rng() % 1200);
+  cv::Mat frame(80, 120, CV_8UC3, cv::Scalar(1, 2, 3));
+  const cv::Rect inside(17, 9, 61, 37);
+  cv::Mat panel = frame(inside);
+  painter.paint(depth, panel);
+  size_t strays = 0, painted = 0;
+  for (int v = 0; v < frame.rows; ++v)
+    for (int u = 0; u < frame.cols; ++u) {
+      const bool in = inside.contains(cv::Point(u, v));
+      const bool sentinel = frame.at<cv::Vec3b>(v, u) == cv::Vec3b(1, 2, 3);
+      strays += !in && !sentinel;
+      painted += in && !sentinel;
+    }
+  EXPECT_EQ(strays, 0u);
+  EXPECT_EQ(painted, inside.area()); // (1, 2, 3) is no colour of the map's
+}

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <numeric>
 
 #include <opencv2/imgproc.hpp>
@@ -58,6 +59,16 @@ DepthPainter::DepthPainter(double near, double far) : m_lut(65536)
   cv::applyColorMap(grey, colour, cv::COLORMAP_TURBO);
   std::copy(colour.ptr<cv::Vec3b>(), colour.ptr<cv::Vec3b>() + 65536, m_lut.begin());
   m_lut[0] = kNoDepthColour;
+  // The same colours as 32-bit words (little-endian: the pixel's B, G, R first), and the steps' colour last.
+  m_packed.resize(kStepEntry + 1);
+  const auto pack = [](const cv::Vec3b &c) {
+    std::uint32_t w = 0;
+    std::memcpy(&w, &c[0], 3);
+    return w;
+  };
+  for (size_t i = 0; i < m_lut.size(); ++i)
+    m_packed[i] = pack(m_lut[i]);
+  m_packed[kStepEntry] = pack(kDepthStepColour);
 }
 
 void DepthPainter::resizeMaps(unsigned int srcW, unsigned int srcH, const cv::Size &dst)
@@ -145,11 +156,18 @@ void DepthPainter::colourPass(cv::Mat &panel)
     stepRow(up, mid, down, W, steps);
     steps[0] = stepAt(up, mid, down, 0);
     steps[W - 1] = stepAt(up, mid, down, W - 1);
-    cv::Vec3b *out = panel.ptr<cv::Vec3b>(y);
-    for (int x = 0; x < W; ++x) {
+    // Four bytes a pixel from the packed table, each store's fourth byte overwritten by the next pixel's; the last
+    // pixel of the row in three, so that nothing past the panel's row is written.
+    std::uint8_t *out = panel.ptr<std::uint8_t>(y);
+    const std::uint32_t *lut = m_packed.data();
+    for (int x = 0; x < W - 1; ++x) {
       const std::uint16_t d = mid[x];
-      out[x] = d == 0 ? kNoDepthColour : steps[x] ? kDepthStepColour : m_lut[d];
+      const std::uint32_t c = lut[steps[x] && d != 0 ? kStepEntry : d];
+      std::memcpy(out + 3 * x, &c, 4);
     }
+    const std::uint16_t d = mid[W - 1];
+    const std::uint32_t c = lut[steps[W - 1] && d != 0 ? kStepEntry : d];
+    std::memcpy(out + 3 * (W - 1), &c, 3);
   }
 }
 

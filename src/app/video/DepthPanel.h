@@ -74,7 +74,10 @@ private:
   void colourPass(cv::Mat &panel);
 
   std::vector<cv::Vec3b> m_lut; //!< indexed by mm
-  std::vector<int> m_sx, m_sy;  //!< source column / row of each panel column / row
+  //! m_lut's colours packed in 32-bit words for the colour pass, and the steps' colour at kStepEntry.
+  std::vector<std::uint32_t> m_packed;
+  static constexpr size_t kStepEntry = 65536;
+  std::vector<int> m_sx, m_sy; //!< source column / row of each panel column / row
   unsigned int m_srcW = 0, m_srcH = 0;
   cv::Size m_dst;
   std::vector<std::uint16_t> m_resized; //!< the depth at the panel's size, mm
