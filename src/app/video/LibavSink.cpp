@@ -160,9 +160,17 @@ LibavSink::LibavSink(const std::string &path, const cv::Size &size, double fps, 
   m->frame->format = c->pix_fmt;
   m->frame->width = c->width;
   m->frame->height = c->height;
-  r = av_frame_get_buffer(m->frame, 0);
-  if (r < 0)
-    m->fail("frame buffer", r);
+  // The frame's planes one after the other, as cv::cvtColor writes I420: converted into them, not copied.
+  const int W = size.width, H = size.height;
+  m->frame->buf[0] = av_buffer_alloc(static_cast<size_t>(W) * H * 3 / 2 + AV_INPUT_BUFFER_PADDING_SIZE);
+  if (!m->frame->buf[0])
+    m->fail("frame buffer", AVERROR(ENOMEM));
+  m->frame->data[0] = m->frame->buf[0]->data;
+  m->frame->data[1] = m->frame->data[0] + W * H;
+  m->frame->data[2] = m->frame->data[1] + W * H / 4;
+  m->frame->linesize[0] = W;
+  m->frame->linesize[1] = m->frame->linesize[2] = W / 2;
+  m->frame->extended_data = m->frame->data;
 
   r = avio_open(&m->format->pb, path.c_str(), AVIO_FLAG_WRITE);
   if (r < 0)
@@ -186,13 +194,21 @@ void LibavSink::write(const cv::Mat &bgr)
   if (r < 0)
     m->fail("frame buffer", r);
   const double t0 = threadCpuMs();
-  // OpenCV's BT.601 limited-range conversion (vector code) into one I420 buffer, then its planes into the frame's
+  // OpenCV's BT.601 limited-range conversion (vector code), straight into the frame's planes while they are the
+  // ones allocated above; if the encoder had kept that buffer, into one I420 buffer and then the frame's planes
   // (whose rows may be padded).
-  cv::cvtColor(bgr, m->i420, cv::COLOR_BGR2YUV_I420);
   const int W = bgr.cols, H = bgr.rows;
-  const std::uint8_t *planes[4] = {m->i420.data, m->i420.data + W * H, m->i420.data + W * H + W * H / 4, nullptr};
-  const int lines[4] = {W, W / 2, W / 2, 0};
-  av_image_copy(m->frame->data, m->frame->linesize, planes, lines, AV_PIX_FMT_YUV420P, W, H);
+  AVFrame *f = m->frame;
+  if (f->linesize[0] == W && f->linesize[1] == W / 2 && f->linesize[2] == W / 2 && f->data[1] == f->data[0] + W * H &&
+      f->data[2] == f->data[1] + W * H / 4) {
+    cv::Mat planes(H * 3 / 2, W, CV_8UC1, f->data[0]);
+    cv::cvtColor(bgr, planes, cv::COLOR_BGR2YUV_I420);
+  } else {
+    cv::cvtColor(bgr, m->i420, cv::COLOR_BGR2YUV_I420);
+    const std::uint8_t *planes[4] = {m->i420.data, m->i420.data + W * H, m->i420.data + W * H + W * H / 4, nullptr};
+    const int lines[4] = {W, W / 2, W / 2, 0};
+    av_image_copy(f->data, f->linesize, planes, lines, AV_PIX_FMT_YUV420P, W, H);
+  }
   m_convertMs += threadCpuMs() - t0;
   m->frame->pts = m->next++;
   m->send(m->frame);
