@@ -7,8 +7,9 @@
 // how many frames the detector's search window served (camera option search_window; 0 in the config turns it off)
 // and in how many the bore's cylinder was fitted (bore_check_every; 1 fits it at every frame).
 //
-// The target (docs/targets.md#full-loop-speed) is 2x real time on one core: measure with
-//   taskset -c 0 build/bench/app/bench_full_loop config/paper_experiment_full.yaml 10
+// The targets (docs/targets.md#full-loop-speed) are 10x real time on one core without video and 3x with it: measure
+// with
+//   taskset -c 0 build/bench/app/bench_full_loop config/paper_experiment_full.yaml 10 [--video]
 // on an otherwise idle machine (another process on core 0 shows as a slower render and detect). Threads: without
 // taskset, OSMesa's llvmpipe starts a rasteriser thread per core (llvmpipe-0, llvmpipe-1 on 2 cores) and the process
 // two more unnamed ones; under taskset -c 0 there are none of these (llvmpipe reads the affinity mask and renders in
