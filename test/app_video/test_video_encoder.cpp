@@ -173,7 +173,8 @@ TEST(VideoEncoder, AWrongFrameOrNoFrameIsRefused)
 
 TEST(VideoEncoder, TheMp4HoldsEveryFrame)
 {
-  const std::filesystem::path p = std::filesystem::temp_directory_path() / "p2pvs_test_encoder" / "ramp.mp4";
+  // A folder of its own: ctest runs the tests of this file side by side, and each removes its folder.
+  const std::filesystem::path p = std::filesystem::temp_directory_path() / "p2pvs_test_encoder_ramp" / "ramp.mp4";
   std::filesystem::remove_all(p.parent_path());
   {
     VideoEncoder enc(p.string(), cv::Size(320, 180), 30);
@@ -198,7 +199,7 @@ TEST(VideoEncoder, TheMp4HoldsEveryFrame)
 TEST(VideoEncoder, TheH264KeepsThinLinesAndSmallTextAndUsesTheChosenPreset)
 {
   // What the video is made of: one-pixel lines, small anti-aliased text, flat colours, moving a little each frame.
-  const std::filesystem::path p = std::filesystem::temp_directory_path() / "p2pvs_test_encoder" / "plots.mp4";
+  const std::filesystem::path p = std::filesystem::temp_directory_path() / "p2pvs_test_encoder_plots" / "plots.mp4";
   std::filesystem::remove_all(p.parent_path());
   const cv::Size size(640, 360);
   std::vector<cv::Mat> frames;
