@@ -31,9 +31,19 @@ inline bool ipocWrittenIn(std::string_view data, std::uint64_t ipoc)
       continue;
     std::size_t j = i + 5;
     if (j >= data.size() || !(blank(data[j]) || data[j] == '>'))
-      continue;                               // "<IPOCX>" is another element
-    while (j < data.size() && data[j] != '>') // attributes, if any
+      continue; // "<IPOCX>" is another element
+    // Attributes, if any: a quoted value may hold a '>' that does not end the tag (XML allows it, the parser too).
+    while (j < data.size() && data[j] != '>') {
+      if (data[j] == '"' || data[j] == '\'') {
+        const std::size_t close = data.find(data[j], j + 1);
+        if (close == std::string_view::npos) {
+          j = data.size(); // an unclosed quote: the tag never ends
+          break;
+        }
+        j = close;
+      }
       ++j;
+    }
     if (j >= data.size())
       continue;
     ++j;

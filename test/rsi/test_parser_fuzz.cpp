@@ -45,3 +45,19 @@ TEST(RsiParserFuzz, MutatedTelegramsNeverBreakTheProperties)
   EXPECT_LT(accepted, runs / 2);
   std::cout << accepted << " of " << runs << " mutants accepted as <Rob> telegrams" << std::endl;
 }
+
+// Found by the libFuzzer run: the parser reads past a '>' inside a quoted attribute value, as XML allows; the
+// properties' own scan once stopped there and called the parser's IPOC one it had not written.
+TEST(RsiParserFuzz, AQuotedGreaterThanInAnIpocAttributeIsReadAsTheParserReadsIt)
+{
+  const std::string rob = "<Rob Type=\"KUKA\"><RIst X=\"1\" Y=\"2\" Z=\"3\" A=\"0\" B=\"0\" C=\"0\"/>"
+                          "<IPOC a=\"1>23\">456</IPOC></Rob>";
+  const auto r = parseRobotTelegram(rob);
+  std::string why;
+  EXPECT_TRUE(test::telegramPropertiesHold(rob, why)) << why;
+  if (r.ok()) {
+    EXPECT_EQ(r.telegram.ipoc, 456u);
+  }
+  EXPECT_TRUE(test::ipocWrittenIn(rob, 456));
+  EXPECT_FALSE(test::ipocWrittenIn(rob, 23)) << "a number inside the attribute is not the element's";
+}
