@@ -248,6 +248,21 @@ TEST(VideoOutsideView, TheFittedViewpointShowsEveryPoint)
 
 namespace
 {
+//! A config's run, its video scene and the outside view fitted to it at a picture size: what the outside-view
+//! tests draw in.
+struct OutsideViewCase {
+  OutsideViewCase(const std::string &config, unsigned int width, unsigned int height)
+      : c(loadRunSpecFile(config)), rig(makeRig(c)), scene(videoScene(c, rig)),
+        cam(pinholeCamera(width, height, kOutsideFov)), view(scene, cam, videoViewpoint(c, rig, scene, cam))
+  {
+  }
+  const RunSpec c;
+  const Rig rig;
+  const Scene scene;
+  const CameraModel cam;
+  OutsideView view;
+};
+
 // The outside view against one render of the scene and the robot together: the same picture, but where that render
 // let one of the robot's back faces win a depth tie along a silhouette (it reads no depth there, and black): the
 // view culls the robot's back faces and shows the front face. Returns the pixels that differ.
@@ -282,12 +297,8 @@ size_t expectOneRenderOfBoth(OutsideView &view, const Scene &scene, const Camera
 
 TEST(VideoOutsideView, TheRobotLaidOverTheKeptSceneIsOneRenderOfBoth)
 {
-  const RunSpec c = loadRunSpecFile("config/paper_experiment.yaml");
-  const Rig rig = makeRig(c);
-  const Scene scene = videoScene(c, rig);
-  const CameraModel cam = pinholeCamera(480, 300, kOutsideFov);
-  const vpHomogeneousMatrix wMv = videoViewpoint(c, rig, scene, cam);
-  OutsideView view(scene, cam, wMv);
+  OutsideViewCase t("config/paper_experiment.yaml", 480, 300);
+  [[maybe_unused]] auto &[c, rig, scene, cam, view] = t;
   cv::Mat frame(320, 500, CV_8UC3, cv::Scalar(1, 2, 3));
   cv::Mat out = frame(cv::Rect(10, 10, 480, 300));
   // Two robot poses: the second frame must not keep anything of the first.
@@ -300,24 +311,17 @@ TEST(VideoOutsideView, TheRobotLaidOverTheKeptSceneIsOneRenderOfBoth)
 
 TEST(VideoOutsideView, TheKr120LaidOverTheKeptSceneIsOneRenderOfBoth)
 {
-  const RunSpec c = loadRunSpecFile("config/paper_experiment_full.yaml");
-  const Rig rig = makeRig(c);
-  const Scene scene = videoScene(c, rig);
-  const CameraModel cam = pinholeCamera(704, 446, kOutsideFov);
-  const vpHomogeneousMatrix wMv = videoViewpoint(c, rig, scene, cam);
-  OutsideView view(scene, cam, wMv);
+  OutsideViewCase t("config/paper_experiment_full.yaml", 704, 446);
+  auto &[c, rig, scene, cam, view] = t;
   cv::Mat out(446, 704, CV_8UC3);
   expectOneRenderOfBoth(view, scene, cam, robotPrimitives(rig, c.cMt), out);
 }
 
 TEST(VideoOutsideView, TheRobotsWindowHoldsEveryPixelItCovers)
 {
-  const RunSpec c = loadRunSpecFile("config/paper_experiment_full.yaml");
-  const Rig rig = makeRig(c);
-  const Scene scene = videoScene(c, rig);
-  const CameraModel cam = pinholeCamera(480, 300, kOutsideFov);
-  const vpHomogeneousMatrix wMv = videoViewpoint(c, rig, scene, cam);
-  OutsideView view(scene, cam, wMv);
+  OutsideViewCase t("config/paper_experiment_full.yaml", 480, 300);
+  [[maybe_unused]] auto &[c, rig, scene, cam, view] = t;
+  const vpHomogeneousMatrix wMv = view.wMv();
   const std::vector<Primitive> robot = robotPrimitives(rig, c.cMt);
   const ImageWindow w = view.window(robot);
   ASSERT_FALSE(w.empty());
@@ -348,12 +352,9 @@ TEST(VideoOutsideView, TheRobotsWindowHoldsEveryPixelItCovers)
 
 TEST(VideoOutsideView, ARobotAtRestGivesTheSamePictureAndAMoveIsShown)
 {
-  const RunSpec c = loadRunSpecFile("config/paper_experiment.yaml");
-  const Rig rig = makeRig(c);
-  const Scene scene = videoScene(c, rig);
-  const CameraModel cam = pinholeCamera(480, 300, kOutsideFov);
-  const vpHomogeneousMatrix wMv = videoViewpoint(c, rig, scene, cam);
-  OutsideView view(scene, cam, wMv);
+  OutsideViewCase t("config/paper_experiment.yaml", 480, 300);
+  [[maybe_unused]] auto &[c, rig, scene, cam, view] = t;
+  const vpHomogeneousMatrix wMv = view.wMv();
   const auto toolAt = [&](double dx) {
     const vpHomogeneousMatrix wMc = c.wMh * (c.initialCMh * vpHomogeneousMatrix(dx, 0, 0, 0, 0, 0)).inverse();
     return toolPrimitives(wMc, wMc * c.cMt);
