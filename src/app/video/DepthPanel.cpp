@@ -48,7 +48,7 @@ std::vector<int> nearestMap(unsigned int src, int dst)
 }
 } // namespace
 
-DepthPainter::DepthPainter(double near, double far) : m_lut(65536)
+DepthPainter::DepthPainter(double near, double far) : m_lut(kStepEntry + 1)
 {
   // Every millimetre value through the float conversion and the colour map the panel was first drawn with, once.
   cv::Mat mm(1, 65536, CV_16UC1);
@@ -57,18 +57,23 @@ DepthPainter::DepthPainter(double near, double far) : m_lut(65536)
   mm.convertTo(metres, CV_32FC1, 0.001);
   metres.convertTo(grey, CV_8UC1, 255.0 / (far - near), -255.0 * near / (far - near));
   cv::applyColorMap(grey, colour, cv::COLORMAP_TURBO);
-  std::copy(colour.ptr<cv::Vec3b>(), colour.ptr<cv::Vec3b>() + 65536, m_lut.begin());
-  m_lut[0] = kNoDepthColour;
-  // The same colours as 32-bit words (little-endian: the pixel's B, G, R first), and the steps' colour last.
-  m_packed.resize(kStepEntry + 1);
+  // As 32-bit words (little-endian: the pixel's B, G, R first), so that the colour pass stores a pixel in one write.
   const auto pack = [](const cv::Vec3b &c) {
     std::uint32_t w = 0;
     std::memcpy(&w, &c[0], 3);
     return w;
   };
-  for (size_t i = 0; i < m_lut.size(); ++i)
-    m_packed[i] = pack(m_lut[i]);
-  m_packed[kStepEntry] = pack(kDepthStepColour);
+  for (int i = 0; i < 65536; ++i)
+    m_lut[i] = pack(colour.at<cv::Vec3b>(0, i));
+  m_lut[0] = pack(kNoDepthColour);
+  m_lut[kStepEntry] = pack(kDepthStepColour);
+}
+
+cv::Vec3b DepthPainter::colour(std::uint16_t mm) const
+{
+  cv::Vec3b c;
+  std::memcpy(&c[0], &m_lut[mm], 3);
+  return c;
 }
 
 void DepthPainter::resizeMaps(unsigned int srcW, unsigned int srcH, const cv::Size &dst)
@@ -159,7 +164,7 @@ void DepthPainter::colourPass(cv::Mat &panel)
     // Four bytes a pixel from the packed table, each store's fourth byte overwritten by the next pixel's; the last
     // pixel of the row in three, so that nothing past the panel's row is written.
     std::uint8_t *out = panel.ptr<std::uint8_t>(y);
-    const std::uint32_t *lut = m_packed.data();
+    const std::uint32_t *lut = m_lut.data();
     for (int x = 0; x < W - 1; ++x) {
       const std::uint16_t d = mid[x];
       const std::uint32_t c = lut[steps[x] && d != 0 ? kStepEntry : d];

@@ -63,7 +63,7 @@ public:
   void paint(const IdealFrame &frame, cv::Mat &panel);
 
   //! The colour of `mm` away from any step.
-  const cv::Vec3b &colour(std::uint16_t mm) const { return m_lut[mm]; }
+  cv::Vec3b colour(std::uint16_t mm) const;
 
   //! Steps above this sum of absolute Sobel derivatives (mm) are darkened.
   static constexpr int kStepSum = 160;
@@ -73,9 +73,8 @@ private:
   //! m_resized's pixels in colour (steps darkened) onto the panel.
   void colourPass(cv::Mat &panel);
 
-  std::vector<cv::Vec3b> m_lut; //!< indexed by mm
-  //! m_lut's colours packed in 32-bit words for the colour pass, and the steps' colour at kStepEntry.
-  std::vector<std::uint32_t> m_packed;
+  //! The colour of each mm (B, G, R in the low three bytes of a word), and the steps' colour at kStepEntry.
+  std::vector<std::uint32_t> m_lut;
   static constexpr size_t kStepEntry = 65536;
   std::vector<int> m_sx, m_sy; //!< source column / row of each panel column / row
   unsigned int m_srcW = 0, m_srcH = 0;
