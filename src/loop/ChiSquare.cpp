@@ -2,6 +2,7 @@
 #include <p2pvs/loop/ChiSquare.h>
 
 #include <cmath>
+#include <math.h> // lgamma_r (POSIX, reentrant)
 #include <limits>
 #include <stdexcept>
 
@@ -10,6 +11,14 @@ namespace p2pvs
 
 namespace
 {
+
+//! ln Gamma(a). std::lgamma writes the sign into the global signgam, a data race when campaign threads build their
+//! filters at once (TSan saw it); the reentrant form returns the sign instead, and a > 0 here makes it +1.
+double logGamma(double a)
+{
+  int sign = 0;
+  return ::lgamma_r(a, &sign);
+}
 
 //! P(a, x) by its series e^-x x^a / Gamma(a) sum_n x^n / (a (a+1) ... (a+n)); converges fast for x < a + 1.
 double gammaSeries(double a, double x)
@@ -21,7 +30,7 @@ double gammaSeries(double a, double x)
     if (std::abs(term) < std::abs(sum) * 1e-16)
       break;
   }
-  return sum * std::exp(-x + a * std::log(x) - std::lgamma(a));
+  return sum * std::exp(-x + a * std::log(x) - logGamma(a));
 }
 
 //! 1 - P(a, x) by the continued fraction e^-x x^a / Gamma(a) (1 / (x + 1 - a - 1 (1 - a) / (x + 3 - a - ...)))
@@ -45,7 +54,7 @@ double gammaContinuedFraction(double a, double x)
     if (std::abs(step - 1) < 1e-16)
       break;
   }
-  return h * std::exp(-x + a * std::log(x) - std::lgamma(a));
+  return h * std::exp(-x + a * std::log(x) - logGamma(a));
 }
 
 } // namespace

@@ -35,7 +35,7 @@ target_link_options(test_rsi_parser_fuzz PRIVATE -fsanitize=address,undefined)
 find_program(P2PVS_CLANGXX NAMES clang++ clang++-14)
 if(P2PVS_CLANGXX)
   add_test(NAME rsi_libfuzzer_parser
-    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz-rsi-parser.sh ${CMAKE_CURRENT_BINARY_DIR}/libfuzzer 20
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz-rsi-parser.sh ${CMAKE_CURRENT_BINARY_DIR}/libfuzzer 20 1
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(rsi_libfuzzer_parser PROPERTIES TIMEOUT 300 ENVIRONMENT "CXX=${P2PVS_CLANGXX}")
 endif()
