@@ -19,6 +19,12 @@ double openingThreshold(const HoleDetectorParams &params, double z)
 {
   return params.openingSigmas * params.noise.sigma(z) + params.noise.quantisation;
 }
+
+//! How far from the pixel edge (in pixels along the pair) a projected bore point may lie and still be the edge's.
+constexpr double kBoreSideGatePixels = 6;
+//! ... and how deep behind the wall it may be, in opening thresholds: a point far deeper is the bore's far side or
+//! its bottom, and on a bore drilled at an angle the normal's projection is off the mouth by the depth times the tilt.
+constexpr double kBoreSideDepthThresholds = 6;
 } // namespace
 
 void classifyPixels(const Cloud &cloud, const WallPlane &plane, const HoleDetectorParams &params,
@@ -50,15 +56,37 @@ void extractRimPoints(const Cloud &cloud, const std::vector<PixelClass> &labels,
     if (!plane.intersect(pixelRay(K, 0.5 * (uw + uo), 0.5 * (vw + vo)), edge) ||
         !plane.intersect(pixelRay(K, uw, vw), pw) || !plane.intersect(pixelRay(K, uo, vo), po))
       return;
-    Eigen::Vector3d p = edge;
-    const pcl::PointXYZ &q = cloud[static_cast<std::size_t>(vo) * W + uo];
-    if (std::isfinite(q.z)) {
+    // The bore's side seen behind the edge: the pixel one further in along the pair, whose label, unlike the
+    // opening pixel's, was not decided by its own depth noise (the opening pixel's depth is past the threshold
+    // because of it as often as not), projected on the wall along the normal: on the mouth's circle if it shows the
+    // bore's side, within a few pixels of the edge.
+    const auto project = [&](int u, int v, Eigen::Vector3d &out) {
+      if (u < 0 || u >= W || v < 0 || v >= H)
+        return false;
+      const pcl::PointXYZ &q = cloud[static_cast<std::size_t>(v) * W + u];
+      if (!std::isfinite(q.z))
+        return false;
       const Eigen::Vector3d b(q.x, q.y, q.z);
       const double s = plane.signedDistance(b);
-      if (s < 2 * openingThreshold(params, b.z()))
+      const Eigen::Vector3d c = b - s * plane.n;
+      if (!(s > 0) || s > kBoreSideDepthThresholds * openingThreshold(params, b.z()) ||
+          (c - edge).norm() > kBoreSideGatePixels * (po - pw).norm())
+        return false;
+      out = c;
+      return true;
+    };
+    Eigen::Vector3d p = edge;
+    bool fromDepth = project(2 * uo - uw, 2 * vo - vw, p);
+    const pcl::PointXYZ &q = cloud[static_cast<std::size_t>(vo) * W + uo];
+    if (!fromDepth && std::isfinite(q.z)) {
+      const Eigen::Vector3d b(q.x, q.y, q.z);
+      const double s = plane.signedDistance(b);
+      if (s < 2 * openingThreshold(params, b.z())) {
         p = b - s * plane.n;
+        fromDepth = true;
+      }
     }
-    rim.push_back({p, edge, po - pw, 0.5f * (uw + uo), 0.5f * (vw + vo)});
+    rim.push_back({p, edge, po - pw, 0.5f * (uw + uo), 0.5f * (vw + vo), fromDepth});
   };
   for (int v = 0; v < H; ++v) {
     const PixelClass *row = labels.data() + static_cast<std::size_t>(v) * W;

@@ -34,14 +34,20 @@ void classifyPixels(const Cloud &cloud, const WallPlane &plane, const HoleDetect
   middle of that pixel edge meets the wall plane, not at the measured depth: the plane is known from thousands of
   points, so this removes the depth noise and the half-pixel bias. Where the opening pixel is bore wall just
   behind the surface (the far side of an obliquely seen hole, a crease, not a jump), the first few millimetres of
-  bore pass for wall within the noise threshold and the edge sits too far in; there the measured bore point,
-  projected along the wall normal, lies on the mouth's circle and is used instead.
+  bore pass for wall within the noise threshold and the edge sits too far in; there a measured bore point,
+  projected along the wall normal, lies on the mouth's circle and is used instead: the pixel one further in along
+  the pair when it is behind the wall and lands within a few pixels of the edge (its label, unlike the opening
+  pixel's, owes nothing to its own depth noise: the opening pixel's depth passed the threshold because of its noise
+  as often as not, and then came with it), else the opening pixel's, when it lies within twice the threshold.
 */
 struct RimPoint {
   Eigen::Vector3d p;         //!< on the wall plane, camera frame (m): where the circle is fitted
   Eigen::Vector3d onEdge;    //!< the pixel edge's ray on the wall: where rims are clustered, gap-free
   Eigen::Vector3d toOpening; //!< on the plane, from the wall pixel towards the opening pixel
   float u, v;                //!< image position of the edge
+  //! p is a measured point of the bore's side projected on the wall (its error is the depth noise's, which averages
+  //! out over frames), not the pixel edge's ray on the wall (whose error is the grid's, the same in every frame).
+  bool fromDepth = false;
 };
 
 void extractRimPoints(const Cloud &cloud, const std::vector<PixelClass> &labels, const CameraIntrinsics &K,

@@ -25,9 +25,13 @@ target_link_libraries(test_vision PRIVATE ${PCL_COMMON_LIBRARIES})
 # On frames of the project's renderer (src/sim/render), when it is built.
 if(TARGET p2pvs_sim_render)
   p2pvs_add_test(test_vision_rendered
-    SOURCES test_rendered.cpp test_tilted_rendered.cpp
+    SOURCES test_rendered.cpp test_tilted_rendered.cpp test_rim_rendered.cpp
     LIBS p2pvs_vision_test_support p2pvs_sim_render
     TIMEOUT 300)
+  # test_rim_rendered checks the rim stage itself: the room's private headers, and PCL's.
+  target_include_directories(test_vision_rendered PRIVATE ${PROJECT_SOURCE_DIR}/src/vision)
+  target_include_directories(test_vision_rendered SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_link_libraries(test_vision_rendered PRIVATE ${PCL_COMMON_LIBRARIES})
   # The search window against the full frame on the same frames.
   p2pvs_add_test(test_vision_window
     SOURCES test_window.cpp
