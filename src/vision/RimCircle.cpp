@@ -2,7 +2,9 @@
 #include "RimCircle.h"
 
 #include <algorithm>
+#include <bitset>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
 #include <Eigen/Eigenvalues>
@@ -20,11 +22,11 @@ namespace
 {
 
 /*!
-  The centre's covariance from the fit's information I = sum J^T J and the residuals' variance
-  \f$ \hat\sigma^2 = \sum r^2 / (N - 3) \f$: the centre block of \f$ \hat\sigma^2 I^{-1} \f$ (the radius
-  marginalised out), mapped from the plane's 2-D coordinates (e1, e2) to the camera frame.
+  The centre's covariance from the weighted fit's information I = sum w J^T J and the residuals' scale
+  \f$ \hat s^2 = \sum w r^2 / (N - 3) \f$: the centre block of \f$ \hat s^2 I^{-1} \f$ (the radius marginalised
+  out), mapped from the plane's 2-D coordinates (e1, e2) to the camera frame.
 */
-Eigen::Matrix3d circleCentreCovariance(const Eigen::Matrix3d &information, double sumSquares, int inliers,
+Eigen::Matrix3d circleCentreCovariance(const Eigen::Matrix3d &information, double weightedSquares, int inliers,
                                        const Eigen::Vector3d &e1, const Eigen::Vector3d &e2)
 {
   if (inliers <= 3)
@@ -32,10 +34,34 @@ Eigen::Matrix3d circleCentreCovariance(const Eigen::Matrix3d &information, doubl
   const Eigen::Matrix3d inverse = information.inverse();
   if (!inverse.allFinite())
     return Eigen::Matrix3d::Zero();
-  const Eigen::Matrix2d c2 = sumSquares / (inliers - 3) * inverse.topLeftCorner<2, 2>();
+  const Eigen::Matrix2d c2 = weightedSquares / (inliers - 3) * inverse.topLeftCorner<2, 2>();
   Eigen::Matrix<double, 3, 2> E;
   E << e1, e2;
   return E * c2 * E.transpose();
+}
+
+/*!
+  The variance (m^2) of a rim point's distance to the mouth's circle, along the circle's normal `normal` there. A
+  point measured in depth on the bore's side moves along its ray with the depth's error (sigmaZ2, noise and
+  quantisation): on the wall, by the ray's in-plane part per unit depth. A pixel edge's point lies anywhere on the
+  pair's segment (a uniform error over its length along the normal), and, the grid's error being the same in every
+  frame at a pose, it counts as a point of rimEdgePixels pixel footprints (HoleDetectorParams).
+*/
+double radialVariance(const RimPoint &q, bool fromDepth, const Eigen::Vector3d &normal, const WallPlane &plane,
+                      double sigmaZ2, double footprint, const HoleDetectorParams &params)
+{
+  constexpr double kFloorPixels = 0.02; // a point never weighs more than one this precise
+  double v = 0;
+  if (fromDepth) {
+    Eigen::Vector3d ray = q.onEdge / q.onEdge.z();
+    ray -= ray.dot(plane.n) * plane.n;
+    const double a = ray.dot(normal);
+    v = a * a * sigmaZ2;
+  } else {
+    const double a = q.toOpening.dot(normal), grid = params.rimEdgePixels * footprint;
+    v = a * a / 12 + grid * grid;
+  }
+  return v + kFloorPixels * kFloorPixels * footprint * footprint;
 }
 
 RimFit rejected(RimCheck check, std::string why)
@@ -113,11 +139,93 @@ RimFit fitRimCircle(const std::vector<RimPoint> &rim, const std::vector<int> &cl
   if (coefficients.values.size() != 3 || inliers.indices.empty()) {
     return rejected(RimCheck::Circle, "no circle of the expected size through the rim");
   }
-  const Eigen::Vector2d centre2(coefficients.values[0], coefficients.values[1]);
+  Eigen::Vector2d centre2(coefficients.values[0], coefficients.values[1]);
   c.radius = coefficients.values[2];
   if (!std::isfinite(c.radius) || !centre2.allFinite() || c.radius < rMin || c.radius > rMax) {
     return rejected(RimCheck::Radius,
                     "circle radius " + std::to_string(c.radius * 1000) + " mm outside the expected range");
+  }
+  // A point measured in depth that is off the consensus circle while its pixel edge is on it shows no bore side at
+  // the mouth (the deeper side of a bore drilled at an angle, which the wall's normal projects off the mouth, a
+  // stray): the edge's point stands for it.
+  std::vector<bool> fromDepth(cluster.size());
+  for (std::size_t k = 0; k < cluster.size(); ++k) {
+    const RimPoint &q = rim[cluster[k]];
+    fromDepth[k] = q.fromDepth;
+    if (!q.fromDepth)
+      continue;
+    const Eigen::Vector3d d = q.p - origin, o = q.onEdge - origin;
+    const Eigen::Vector2d atDepth(d.dot(e1), d.dot(e2)), atEdge(o.dot(e1), o.dot(e2));
+    if (std::abs((atDepth - centre2).norm() - c.radius) > threshold &&
+        std::abs((atEdge - centre2).norm() - c.radius) <= threshold) {
+      (*flat)[k] = pcl::PointXYZ(static_cast<float>(atEdge.x()), static_cast<float>(atEdge.y()), 0.f);
+      fromDepth[k] = false;
+    }
+  }
+  // The refinement: Gauss-Newton on the inliers, each weighted by its radial variance (radialVariance).
+  const double sigmaZ2 = std::pow(params.noise.sigma(origin.z()), 2) + std::pow(params.noise.quantisation, 2) / 12;
+  const auto residualOf = [&](std::size_t k, const Eigen::Vector2d &centre, double radius, Eigen::Vector2d &d) {
+    d = Eigen::Vector2d((*flat)[k].x, (*flat)[k].y) - centre;
+    return d.norm() - radius;
+  };
+  const auto weightOf = [&](std::size_t k, const Eigen::Vector2d &d) {
+    const Eigen::Vector3d normal = (d.x() * e1 + d.y() * e2) / d.norm();
+    return 1 / radialVariance(rim[cluster[k]], fromDepth[k], normal, plane, sigmaZ2, c.footprint, params);
+  };
+  {
+    constexpr double kHuber = 2;
+    Eigen::Vector2d centre = centre2;
+    double radius = c.radius;
+    for (int iteration = 0; iteration < 10; ++iteration) {
+      Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d g = Eigen::Vector3d::Zero();
+      for (std::size_t k = 0; k < cluster.size(); ++k) {
+        Eigen::Vector2d d;
+        const double residual = residualOf(k, centre, radius, d);
+        if (!(d.norm() > 0) || std::abs(residual) > threshold)
+          continue;
+        // Huber's weight beyond two standard deviations: a point off by more than its error model allows (a
+        // stray bore point, a noise flip) does not steer the circle by its weight.
+        double w = weightOf(k, d);
+        const double z = std::abs(residual) * std::sqrt(w);
+        if (z > kHuber)
+          w *= kHuber / z;
+        const Eigen::Vector3d J(-d.x() / d.norm(), -d.y() / d.norm(), -1.0);
+        A += w * J * J.transpose();
+        g += w * residual * J;
+      }
+      const Eigen::Vector3d step = -A.ldlt().solve(g);
+      if (!step.allFinite())
+        break;
+      centre += step.head<2>();
+      radius += step.z();
+      if (step.norm() < 1e-9)
+        break;
+    }
+    // Kept only when it stays a circle of the hole's size near the consensus one, and still explains the rim: as
+    // many of its points on it, as far round (a few points of small variance can pull a circle off the rest).
+    const auto support = [&](const Eigen::Vector2d &at, double radius) {
+      int n = 0;
+      std::uint32_t sectors = 0;
+      for (std::size_t k = 0; k < cluster.size(); ++k) {
+        Eigen::Vector2d d;
+        if (std::abs(residualOf(k, at, radius, d)) > threshold)
+          continue;
+        ++n;
+        sectors |= 1u << std::clamp(static_cast<int>((std::atan2(d.y(), d.x()) + M_PI) / (2 * M_PI) * 16), 0, 15);
+      }
+      return std::make_pair(n, std::bitset<16>(sectors).count());
+    };
+    if (centre.allFinite() && std::isfinite(radius) && radius >= rMin && radius <= rMax &&
+        (centre - centre2).norm() < threshold) {
+      const auto before = support(centre2, c.radius), after = support(centre, radius);
+      if (after.second < before.second || after.first < 0.95 * before.first) {
+        centre = centre2;
+        radius = c.radius;
+      }
+      centre2 = centre;
+      c.radius = radius;
+    }
   }
   c.centre = origin + centre2.x() * e1 + centre2.y() * e2;
 
@@ -126,19 +234,23 @@ RimFit fitRimCircle(const std::vector<RimPoint> &rim, const std::vector<int> &cl
   bool sector[kSectors] = {};
   int inward = 0;
   double sum = 0;
-  // The Gauss-Newton information of the circle (centre, radius) on the inliers: the residual |q - c| - r changes
-  // by -u^T dc - dr, u the unit vector from the centre to q.
+  // The weighted Gauss-Newton information of the circle (centre, radius) on the inliers: the residual |q - c| - r
+  // changes by -u^T dc - dr, u the unit vector from the centre to q.
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  double weightedSquares = 0;
   for (std::size_t k = 0; k < cluster.size(); ++k) {
-    const Eigen::Vector2d d = Eigen::Vector2d((*flat)[k].x, (*flat)[k].y) - centre2;
-    const double residual = d.norm() - c.radius;
+    Eigen::Vector2d d;
+    const double residual = residualOf(k, centre2, c.radius, d);
     if (std::abs(residual) > threshold)
       continue;
     ++c.inliers;
     sum += residual * residual;
     const Eigen::Vector3d J(-d.x() / d.norm(), -d.y() / d.norm(), -1.0);
-    if (J.allFinite())
-      information += J * J.transpose();
+    const double w = weightOf(k, d);
+    if (J.allFinite() && std::isfinite(w)) {
+      information += w * J * J.transpose();
+      weightedSquares += w * residual * residual;
+    }
     const double angle = std::atan2(d.y(), d.x());
     sector[std::clamp(static_cast<int>((angle + M_PI) / (2 * M_PI) * kSectors), 0, kSectors - 1)] = true;
     if (rim[cluster[k]].toOpening.dot(c.centre - rim[cluster[k]].p) > 0)
@@ -146,7 +258,7 @@ RimFit fitRimCircle(const std::vector<RimPoint> &rim, const std::vector<int> &cl
   }
   c.rms = c.inliers ? std::sqrt(sum / c.inliers) : 0;
   const double systematic = params.rimSystematicPixels * c.footprint;
-  c.centreCovariance = circleCentreCovariance(information, sum, c.inliers, e1, e2) +
+  c.centreCovariance = circleCentreCovariance(information, weightedSquares, c.inliers, e1, e2) +
                        systematic * systematic * (Eigen::Matrix3d::Identity() - plane.n * plane.n.transpose());
   const int covered = static_cast<int>(std::count(sector, sector + kSectors, true));
   const double circumferencePixels = 2 * M_PI * c.radius / c.footprint;

@@ -47,6 +47,16 @@ struct HoleDetectorParams {
   //! the wall), on top of the circle fit's own. Set from the detector's errors against the truth of the analytic
   //! scene (test/vision/test_covariance.cpp): a tenth of a pixel.
   double rimSystematicPixels = 0.1;
+  /*!
+    How the circle's fit weighs a rim point placed on a pixel edge (where the wall hides the bore, or no depth):
+    as a point of this many pixel footprints (std) on top of its segment's own spread. Its error is the grid's, the
+    same in every frame at one view, while the points measured in depth on the bore's side (where the bore's side
+    is seen) have the depth noise's, which averages out over frames: where both are on a rim, the latter place the
+    circle. Chosen against the truth on rendered frames of the servo's goal view (0.6 m ahead, 0.15 m aside): at 3,
+    the centre's mean error over noise is 0.03 to 0.04 mm at each of five shifts of that view by 0 to 0.5 mm, where
+    at 1 and below it follows the grid's pattern on the hidden side, by up to 0.08 mm.
+  */
+  double rimEdgePixels = 3;
 
   bool fitBoreAxis = true;   //!< try a cylinder on the bore's points to catch holes not normal to the wall
   double boreMinTiltDeg = 4; //!< below this the wall normal is the better axis estimate
