@@ -204,12 +204,12 @@ RimFit fitRimCircle(const std::vector<RimPoint> &rim, const std::vector<int> &cl
     }
     // Kept only when it stays a circle of the hole's size near the consensus one, and still explains the rim: as
     // many of its points on it, as far round (a few points of small variance can pull a circle off the rest).
-    const auto support = [&](const Eigen::Vector2d &at, double radius) {
+    const auto support = [&](const Eigen::Vector2d &at, double r) {
       int n = 0;
       std::uint32_t sectors = 0;
       for (std::size_t k = 0; k < cluster.size(); ++k) {
         Eigen::Vector2d d;
-        if (std::abs(residualOf(k, at, radius, d)) > threshold)
+        if (std::abs(residualOf(k, at, r, d)) > threshold)
           continue;
         ++n;
         sectors |= 1u << std::clamp(static_cast<int>((std::atan2(d.y(), d.x()) + M_PI) / (2 * M_PI) * 16), 0, 15);
