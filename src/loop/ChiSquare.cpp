@@ -2,8 +2,8 @@
 #include <p2pvs/loop/ChiSquare.h>
 
 #include <cmath>
-#include <math.h> // lgamma_r (POSIX, reentrant)
 #include <limits>
+#include <math.h> // lgamma_r (POSIX, reentrant)
 #include <stdexcept>
 
 namespace p2pvs

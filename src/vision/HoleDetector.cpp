@@ -198,6 +198,7 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
   const auto clusters = clusterRim(rim, active.rimClusterPixels * footprint, std::max(8, minRim));
 
   std::vector<RimCircle> holes;
+  std::vector<const std::vector<int> *> holeClusters; // each hole's rim
   std::string bestWhy = "no rim of a hole's size";
   std::optional<RimCheck> bestFailed;
   for (const auto &cluster : clusters) {
@@ -214,12 +215,16 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
     bool merged = false;
     for (RimCircle &h : holes)
       if ((h.centre - c->centre).norm() < h.radius) {
-        if (c->inliers > h.inliers)
+        if (c->inliers > h.inliers) {
           h = *c;
+          holeClusters[static_cast<std::size_t>(&h - holes.data())] = &cluster;
+        }
         merged = true;
       }
-    if (!merged)
+    if (!merged) {
       holes.push_back(*c);
+      holeClusters.push_back(&cluster);
+    }
   }
   if (holes.empty())
     return failed(HoleDetectionFailure::NoHoleSizedOpening,
@@ -238,7 +243,7 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
     return failed(HoleDetectionFailure::Ambiguous,
                   std::to_string(holes.size()) + " openings fit and no expected position is set");
   }
-  const RimCircle &mouth = holes[best];
+  RimCircle mouth = holes[best];
 
   HoleDetection d;
   Eigen::Vector3d axis = plane->n, centre = mouth.centre;
@@ -269,6 +274,14 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
     } else {
       d.boreNote = boreWhy;
       source = AxisSource::Unknown;
+    }
+  }
+  // The wall's normal is the axis: the mouth is a circle of the hole's known diameter (diameterSigma).
+  if (source == AxisSource::WallNormal && active.diameterSigma > 0) {
+    const RimFit refit = fitRimCircle(rim, *holeClusters[best], *plane, K, active, true);
+    if (refit.circle) {
+      mouth = *refit.circle;
+      centre = mouth.centre;
     }
   }
   d.cMh = holeFrame(centre, axis);

@@ -74,7 +74,7 @@ RimFit rejected(RimCheck check, std::string why)
 } // namespace
 
 RimFit fitRimCircle(const std::vector<RimPoint> &rim, const std::vector<int> &cluster, const WallPlane &plane,
-                    const CameraIntrinsics &K, const HoleDetectorParams &params)
+                    const CameraIntrinsics &K, const HoleDetectorParams &params, bool radiusPrior)
 {
   RimCircle c;
   c.points = static_cast<int>(cluster.size());
@@ -172,6 +172,30 @@ RimFit fitRimCircle(const std::vector<RimPoint> &rim, const std::vector<int> &cl
     const Eigen::Vector3d normal = (d.x() * e1 + d.y() * e2) / d.norm();
     return 1 / radialVariance(rim[cluster[k]], fromDepth[k], normal, plane, sigmaZ2, c.footprint, params);
   };
+  // The radius prior (radiusPrior): its information on the radius, when the consensus circle's radius agrees with
+  // the expected one within three standard deviations of both (the consensus circle's own from its inliers).
+  double priorWeight = 0;
+  if (radiusPrior && params.diameterSigma > 0) {
+    const double sigmaPrior = 0.5 * params.diameterSigma;
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    double squares = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < cluster.size(); ++k) {
+      Eigen::Vector2d d;
+      const double residual = residualOf(k, centre2, c.radius, d);
+      if (!(d.norm() > 0) || std::abs(residual) > threshold)
+        continue;
+      const double w = weightOf(k, d);
+      const Eigen::Vector3d J(-d.x() / d.norm(), -d.y() / d.norm(), -1.0);
+      A += w * J * J.transpose();
+      squares += w * residual * residual;
+      ++n;
+    }
+    const Eigen::Matrix3d inverse = A.inverse();
+    const double varianceRadius = n > 3 && inverse.allFinite() ? squares / (n - 3) * inverse(2, 2) : 0;
+    if (std::abs(c.radius - rExpected) <= 3 * std::sqrt(sigmaPrior * sigmaPrior + varianceRadius))
+      priorWeight = 1 / (sigmaPrior * sigmaPrior);
+  }
   {
     constexpr double kHuber = 2;
     Eigen::Vector2d centre = centre2;
@@ -194,6 +218,8 @@ RimFit fitRimCircle(const std::vector<RimPoint> &rim, const std::vector<int> &cl
         A += w * J * J.transpose();
         g += w * residual * J;
       }
+      A(2, 2) += priorWeight;
+      g(2) += priorWeight * (radius - rExpected);
       const Eigen::Vector3d step = -A.ldlt().solve(g);
       if (!step.allFinite())
         break;
@@ -256,8 +282,11 @@ RimFit fitRimCircle(const std::vector<RimPoint> &rim, const std::vector<int> &cl
     if (rim[cluster[k]].toOpening.dot(c.centre - rim[cluster[k]].p) > 0)
       ++inward;
   }
+  information(2, 2) += priorWeight;
+  weightedSquares += priorWeight * std::pow(c.radius - rExpected, 2);
   c.rms = c.inliers ? std::sqrt(sum / c.inliers) : 0;
-  const double systematic = params.rimSystematicPixels * c.footprint;
+  const double systematic =
+      (priorWeight > 0 ? params.rimSystematicPixelsWithDiameter : params.rimSystematicPixels) * c.footprint;
   c.centreCovariance = circleCentreCovariance(information, weightedSquares, c.inliers, e1, e2) +
                        systematic * systematic * (Eigen::Matrix3d::Identity() - plane.n * plane.n.transpose());
   const int covered = static_cast<int>(std::count(sector, sector + kSectors, true));

@@ -52,8 +52,13 @@ struct RimFit {
   the opening on the inside. A rejected rim's RimFit says which check it failed, so the caller can report the most
   hole-like rim. A hole drilled at an angle has an elliptic mouth; within 15 degrees its axes differ by under 4%,
   and its centre is still where the axis meets the wall.
+
+  With radiusPrior, the refinement also weighs the radius against the expected one (HoleDetectorParams::
+  expectedDiameter, known to diameterSigma), when the rim's own radius is within three standard deviations of it:
+  for a mouth seen from aside, where the points measured in depth cover only the seen half, the radius and the
+  centre along the view's tilt are one trade-off, and the rim's errors (see diameterSigma) pull both.
 */
 RimFit fitRimCircle(const std::vector<RimPoint> &rim, const std::vector<int> &cluster, const WallPlane &plane,
-                    const CameraIntrinsics &K, const HoleDetectorParams &params);
+                    const CameraIntrinsics &K, const HoleDetectorParams &params, bool radiusPrior = false);
 
 } // namespace p2pvs

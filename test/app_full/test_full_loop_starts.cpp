@@ -45,6 +45,30 @@ std::optional<double> convergedAt(const p2pvs::ServoSummary &s, double tolerance
   return std::nullopt;
 }
 
+/*!
+  The most clean frames a gate at probability p may shut out of n without its covariance being wrong: the smallest
+  k with P(Binomial(n, 1 - p) > k) < 1e-3. A gate at the 0.999 quantile loses one honest frame in a thousand by
+  design, so "none lost" over a run's few hundred frames would ask for a covariance too wide, against the NEES tests.
+*/
+unsigned int cleanFramesAGateMayLose(int n, double p)
+{
+  const double q = 1 - p;
+  double term = std::pow(p, n), below = term; // P(X = 0)
+  unsigned int k = 0;
+  while (1 - below >= 1e-3 && k < static_cast<unsigned int>(n)) {
+    term *= (n - k) / (k + 1.0) * q / p;
+    below += term;
+    ++k;
+  }
+  return k;
+}
+
+//! The cap of cleanFramesAGateMayLose for the frames the run's D435 took.
+unsigned int cleanFramesAGateMayLose(const p2pvs::Rig &rig, const p2pvs::RunSpec &c)
+{
+  return cleanFramesAGateMayLose(rig.sensorCounters().frames, c.measurement.fusion.gateProbability);
+}
+
 p2pvs::RunSpec accelerationOnTheWholeChain()
 {
   p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
@@ -72,7 +96,7 @@ TEST(FullLoopStarts, FromDrawnVisibleStartsTheFusedChainIsWithinItsBoundsOfTheTi
     const p2pvs::ServoSummary s = loop.run();
     EXPECT_EQ(s.status, "ok") << "start " << index;
     EXPECT_EQ(s.cyclesWithoutMeasurement, 0u) << "start " << index;
-    EXPECT_EQ(s.outliers, 0u) << "start " << index << ": a clean frame gated out";
+    EXPECT_LE(s.outliers, cleanFramesAGateMayLose(rig, c)) << "start " << index << ": clean frames gated out";
     const std::optional<double> t1 = convergedAt(s, 1e-3), t01 = convergedAt(s, 1e-4);
     ASSERT_TRUE(t1 && t01) << "start " << index << ": final max|e| " << s.finalErrorMax;
     EXPECT_LE(*t1, 1.2 * bound1mm) << "start " << index << ", bound " << bound1mm << " s";
@@ -94,7 +118,7 @@ TEST(FullLoopStarts, ThePapersStartReachesATenthOfAMillimetreWithinOnePointFiveT
   ASSERT_TRUE(t01) << s.finalErrorMax;
   EXPECT_LE(*t01, 1.5 * bound);
   EXPECT_EQ(s.cyclesWithoutMeasurement, 0u);
-  EXPECT_EQ(s.outliers, 0u);
+  EXPECT_LE(s.outliers, cleanFramesAGateMayLose(rig, c));
 }
 
 namespace

@@ -48,6 +48,14 @@ struct HoleDetectorParams {
   //! scene (test/vision/test_covariance.cpp): a tenth of a pixel.
   double rimSystematicPixels = 0.1;
   /*!
+    The same, where the circle is weighed against the known diameter (diameterSigma): the grid's pattern then pulls
+    the centre less, since most of what it moved was the radius's trade-off with the centre on a half-seen rim. Set
+    against the truth as the free circle's: at 0.04 the mean NEES of the mouth is 1.82 (of 3) over the analytic
+    scene's views (test/vision/test_covariance.cpp) and 2.21 (of 3) round the servo's rendered goal view
+    (test/app_full/test_rendered_nees.cpp), where 0.1 gave 1.30 and 1.37.
+  */
+  double rimSystematicPixelsWithDiameter = 0.04;
+  /*!
     How the circle's fit weighs a rim point placed on a pixel edge (where the wall hides the bore, or no depth):
     as a point of this many pixel footprints (std) on top of its segment's own spread. Its error is the grid's, the
     same in every frame at one view, while the points measured in depth on the bore's side (where the bore's side
@@ -57,6 +65,17 @@ struct HoleDetectorParams {
     at 1 and below it follows the grid's pattern on the hidden side, by up to 0.08 mm.
   */
   double rimEdgePixels = 3;
+  /*!
+    How well the hole's diameter is known (m, std): a bore is reamed to its nominal diameter within a few
+    hundredths of a millimetre. When the wall's normal is the hole's axis, the rim circle is refitted with its radius
+    weighed against expectedDiameter / 2 by diameterSigma / 2 (fitRimCircle's radiusPrior). Seen from aside, as at
+    the servo's goal view (0.6 m ahead, 0.15 m aside), the points measured in depth cover only the seen half of the
+    rim, where a circle's radius and its centre along the view's tilt are one trade-off: on rendered frames of that
+    view, with the noise the free circle is 0.026 mm too small and 0.036 mm off towards the seen half on average
+    (with the same pixels' noise-free depths, 0.001 mm), and 0.002 mm off with this prior. 0: no prior. A tilted
+    bore's mouth is an ellipse, and its centre comes from the bore's fit: the free circle is kept.
+  */
+  double diameterSigma = 0.04e-3;
 
   bool fitBoreAxis = true;   //!< try a cylinder on the bore's points to catch holes not normal to the wall
   double boreMinTiltDeg = 4; //!< below this the wall normal is the better axis estimate
