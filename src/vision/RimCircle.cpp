@@ -285,8 +285,12 @@ RimFit fitRimCircle(const std::vector<RimPoint> &rim, const std::vector<int> &cl
   information(2, 2) += priorWeight;
   weightedSquares += priorWeight * std::pow(c.radius - rExpected, 2);
   c.rms = c.inliers ? std::sqrt(sum / c.inliers) : 0;
-  const double systematic =
-      (priorWeight > 0 ? params.rimSystematicPixelsWithDiameter : params.rimSystematicPixels) * c.footprint;
+  const double systematicPixels =
+      priorWeight > 0 ? std::min(params.rimSystematicPixels,
+                                 params.rimSystematicPixelsWithDiameter *
+                                     std::pow(c.centre.norm() / params.rimSystematicRange, params.rimSystematicPower))
+                      : params.rimSystematicPixels;
+  const double systematic = systematicPixels * c.footprint;
   c.centreCovariance = circleCentreCovariance(information, weightedSquares, c.inliers, e1, e2) +
                        systematic * systematic * (Eigen::Matrix3d::Identity() - plane.n * plane.n.transpose());
   const int covered = static_cast<int>(std::count(sector, sector + kSectors, true));

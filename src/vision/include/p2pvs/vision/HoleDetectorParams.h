@@ -48,13 +48,19 @@ struct HoleDetectorParams {
   //! scene (test/vision/test_covariance.cpp): a tenth of a pixel.
   double rimSystematicPixels = 0.1;
   /*!
-    The same, where the circle is weighed against the known diameter (diameterSigma): the grid's pattern then pulls
-    the centre less, since most of what it moved was the radius's trade-off with the centre on a half-seen rim. Set
-    against the truth as the free circle's: at 0.04 the mean NEES of the mouth is 1.82 (of 3) over the analytic
-    scene's views (test/vision/test_covariance.cpp) and 2.21 (of 3) round the servo's rendered goal view
-    (test/app_full/test_rendered_nees.cpp), where 0.1 gave 1.30 and 1.37.
+    The same where the circle is weighed against the known diameter (diameterSigma), at range rimSystematicRange;
+    at a range r it is that times (r / rimSystematicRange)^rimSystematicPower, never over rimSystematicPixels. With
+    the radius held, the grid's pattern pulls the centre less near the hole (most of what it moved was the radius's
+    trade-off with the centre on a half-seen rim), and about as much as before far from it. Set against the truth:
+    the mouth's mean NEES (of 3) is 1.63 over the analytic scene's views at 0.5 to 1 m
+    (test/vision/test_covariance.cpp), 2.52 round the servo's rendered goal view at 0.6 m
+    (test/app_full/test_rendered_nees.cpp), and in the whole chain's frames 3.1 to 4.1 at the paper's start (0.91 m)
+    and 2.4 to 2.5 at the goal. A constant 0.04 gave 6 to 7.5 at the start, where the filter then gated clean frames
+    out; a constant 0.1 gave 1.30 on the analytic scene.
   */
-  double rimSystematicPixelsWithDiameter = 0.04;
+  double rimSystematicPixelsWithDiameter = 0.03;
+  double rimSystematicRange = 0.6; //!< m, where rimSystematicPixelsWithDiameter holds
+  double rimSystematicPower = 3;   //!< how it grows with the range beyond
   /*!
     How the circle's fit weighs a rim point placed on a pixel edge (where the wall hides the bore, or no depth):
     as a point of this many pixel footprints (std) on top of its segment's own spread. Its error is the grid's, the
