@@ -61,7 +61,10 @@ void addSensor(Rig &rig, const RunSpec &c, const IdealCameraSpec &)
 
 void addSensor(Rig &rig, const RunSpec &c, const D435CameraSpec &d)
 {
-  auto sensor = std::make_unique<D435HoleSensor>(c.scene, d.d435, d.fps, servoDetectorParams(c, d), d.boreCheckEvery);
+  // The run's seed draws the camera's noise, so that each run of a campaign (each with its own seed) sees its own.
+  D435Config d435 = d.d435;
+  d435.settings.seed = c.seed;
+  auto sensor = std::make_unique<D435HoleSensor>(c.scene, d435, d.fps, servoDetectorParams(c, d), d.boreCheckEvery);
   // The filter weighs each detection by its covariance: it wants the window's detection, even of the first frame.
   sensor->setRefineWholeFrame(c.measurement.filter == MeasurementFilter::Fused);
   if (kukaRsiOf(c)) {
