@@ -57,7 +57,7 @@ measurement:           # how the hole's measurements are used (camera frames are
   gate_probability: 0.999   # fused: a detection beyond this chi-square quantile of its Mahalanobis distance is gated out
   consistency_window: 4     # fused: that many gated-out detections in a row that agree restart the estimate from them
   position_noise: 0.00002   # fused: m/sqrt(s), the mouth's random walk (how fast the estimate may drift, and forgets)
-  axis_noise: 0.01146       # fused: deg/sqrt(s), the axis's random walk (0.2 mrad/sqrt(s))
+  axis_noise: 0.002865      # fused: deg/sqrt(s), the axis's random walk (0.05 mrad/sqrt(s), README)
   max_age: 0.1         # s, a held measurement older than this is no measurement
   stop_time: 0.2       # s, after losing the hole the tool ramps its last command down to rest within this
   timeout: 5.0         # s, lost for this long ends the run (summary.json: status "lost")

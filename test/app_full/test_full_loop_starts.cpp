@@ -121,6 +121,32 @@ TEST(FullLoopStarts, ThePapersStartReachesATenthOfAMillimetreWithinOnePointFiveT
   EXPECT_LE(s.outliers, cleanFramesAGateMayLose(rig, c));
 }
 
+TEST(FullLoopStarts, AtRestTheTrueAlignmentStaysWithinFiveHundredthsOfAMillimetreAndAHundredthOfADegree)
+{
+  // The bounds asked of the whole chain at rest (docs/targets.md): 0.05 mm lateral and 0.01 deg on the axis, held
+  // in every cycle of the last 5 s of a run that has rested at the goal for about 10 s, on several noise seeds.
+  for (unsigned int seed : {1u, 2u, 3u, 4u, 5u}) {
+    p2pvs::RunSpec c = accelerationOnTheWholeChain();
+    c.seed = seed;
+    c.duration = c.startDelay + 20.0;
+    p2pvs::Rig rig = p2pvs::makeRig(c);
+    p2pvs::ServoLoop loop(c, *rig.robot, *rig.sensor);
+    double lateral = 0, axis = 0;
+    const p2pvs::ServoSummary s = loop.run([&](const p2pvs::CycleRecord &r) {
+      if (r.t < c.duration - 5.0)
+        return;
+      const p2pvs::Alignment a = p2pvs::alignmentError(rig.robot->wMt(), c.wMh, c);
+      lateral = std::max(lateral, a.lateral);
+      axis = std::max(axis, a.axis);
+    });
+    ASSERT_EQ(s.status, "ok") << "seed " << seed;
+    EXPECT_LE(lateral, 0.05e-3) << "seed " << seed;
+    EXPECT_LE(vpMath::deg(axis), 0.01) << "seed " << seed;
+    std::cout << "seed " << seed << ": over the last 5 s, lateral <= " << lateral * 1e3 << " mm, axis <= "
+              << vpMath::deg(axis) << " deg\n";
+  }
+}
+
 namespace
 {
 
