@@ -201,8 +201,13 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
   std::vector<const std::vector<int> *> holeClusters; // each hole's rim
   std::string bestWhy = "no rim of a hole's size";
   std::optional<RimCheck> bestFailed;
+  // Where no bore is sought, the wall's normal is the axis before any circle is fitted: the circle is weighed
+  // against the known diameter at once, rather than fitted free and then again (below).
+  const bool priorFirst = !active.fitBoreAxis && active.diameterSigma > 0;
   for (const auto &cluster : clusters) {
-    RimFit fit = fitRimCircle(rim, cluster, *plane, K, active);
+    RimFit fit = fitRimCircle(rim, cluster, *plane, K, active, priorFirst);
+    if (priorFirst && !fit.circle)
+      fit = fitRimCircle(rim, cluster, *plane, K, active);
     if (!fit.circle) {
       if (!bestFailed || fit.failed > *bestFailed) { // the most hole-like rim explains the failure best
         bestFailed = fit.failed;
@@ -277,7 +282,7 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
     }
   }
   // The wall's normal is the axis: the mouth is a circle of the hole's known diameter (diameterSigma).
-  if (source == AxisSource::WallNormal && active.diameterSigma > 0) {
+  if (source == AxisSource::WallNormal && active.diameterSigma > 0 && !priorFirst) {
     const RimFit refit = fitRimCircle(rim, *holeClusters[best], *plane, K, active, true);
     if (refit.circle) {
       mouth = *refit.circle;
