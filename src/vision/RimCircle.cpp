@@ -172,55 +172,59 @@ RimFit fitRimCircle(const std::vector<RimPoint> &rim, const std::vector<int> &cl
     const Eigen::Vector3d normal = (d.x() * e1 + d.y() * e2) / d.norm();
     return 1 / radialVariance(rim[cluster[k]], fromDepth[k], normal, plane, sigmaZ2, c.footprint, params);
   };
+  // The weighted Gauss-Newton normal equations of the circle (centre, radius) on the points within the threshold of
+  // it: the residual |q - c| - r changes by -u^T dc - dr, u the unit vector from the centre to q. With huber, a
+  // point off by more than two standard deviations of its error model (a stray bore point, a noise flip) weighs as
+  // one at two, so that it does not steer the circle by its weight.
+  struct NormalEquations {
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    double squares = 0; //!< sum of w r^2
+    int n = 0;
+  };
+  const auto normalEquations = [&](const Eigen::Vector2d &centre, double radius, bool huber) {
+    constexpr double kHuber = 2;
+    NormalEquations e;
+    for (std::size_t k = 0; k < cluster.size(); ++k) {
+      Eigen::Vector2d d;
+      const double residual = residualOf(k, centre, radius, d);
+      if (!(d.norm() > 0) || std::abs(residual) > threshold)
+        continue;
+      double w = weightOf(k, d);
+      const double z = std::abs(residual) * std::sqrt(w);
+      if (huber && z > kHuber)
+        w *= kHuber / z;
+      const Eigen::Vector3d J(-d.x() / d.norm(), -d.y() / d.norm(), -1.0);
+      e.A += w * J * J.transpose();
+      e.g += w * residual * J;
+      e.squares += w * residual * residual;
+      ++e.n;
+    }
+    return e;
+  };
+  constexpr int kSectors = 16;
+  const auto sectorOf = [](const Eigen::Vector2d &d) {
+    return std::clamp(static_cast<int>((std::atan2(d.y(), d.x()) + M_PI) / (2 * M_PI) * kSectors), 0, kSectors - 1);
+  };
   // The radius prior (radiusPrior): its information on the radius, when the consensus circle's radius agrees with
   // the expected one within three standard deviations of both (the consensus circle's own from its inliers).
   double priorWeight = 0;
   if (radiusPrior && params.diameterSigma > 0) {
     const double sigmaPrior = 0.5 * params.diameterSigma;
-    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-    double squares = 0;
-    int n = 0;
-    for (std::size_t k = 0; k < cluster.size(); ++k) {
-      Eigen::Vector2d d;
-      const double residual = residualOf(k, centre2, c.radius, d);
-      if (!(d.norm() > 0) || std::abs(residual) > threshold)
-        continue;
-      const double w = weightOf(k, d);
-      const Eigen::Vector3d J(-d.x() / d.norm(), -d.y() / d.norm(), -1.0);
-      A += w * J * J.transpose();
-      squares += w * residual * residual;
-      ++n;
-    }
-    const Eigen::Matrix3d inverse = A.inverse();
-    const double varianceRadius = n > 3 && inverse.allFinite() ? squares / (n - 3) * inverse(2, 2) : 0;
+    const NormalEquations e = normalEquations(centre2, c.radius, false);
+    const Eigen::Matrix3d inverse = e.A.inverse();
+    const double varianceRadius = e.n > 3 && inverse.allFinite() ? e.squares / (e.n - 3) * inverse(2, 2) : 0;
     if (std::abs(c.radius - rExpected) <= 3 * std::sqrt(sigmaPrior * sigmaPrior + varianceRadius))
       priorWeight = 1 / (sigmaPrior * sigmaPrior);
   }
   {
-    constexpr double kHuber = 2;
     Eigen::Vector2d centre = centre2;
     double radius = c.radius;
     for (int iteration = 0; iteration < 10; ++iteration) {
-      Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-      Eigen::Vector3d g = Eigen::Vector3d::Zero();
-      for (std::size_t k = 0; k < cluster.size(); ++k) {
-        Eigen::Vector2d d;
-        const double residual = residualOf(k, centre, radius, d);
-        if (!(d.norm() > 0) || std::abs(residual) > threshold)
-          continue;
-        // Huber's weight beyond two standard deviations: a point off by more than its error model allows (a
-        // stray bore point, a noise flip) does not steer the circle by its weight.
-        double w = weightOf(k, d);
-        const double z = std::abs(residual) * std::sqrt(w);
-        if (z > kHuber)
-          w *= kHuber / z;
-        const Eigen::Vector3d J(-d.x() / d.norm(), -d.y() / d.norm(), -1.0);
-        A += w * J * J.transpose();
-        g += w * residual * J;
-      }
-      A(2, 2) += priorWeight;
-      g(2) += priorWeight * (radius - rExpected);
-      const Eigen::Vector3d step = -A.ldlt().solve(g);
+      NormalEquations e = normalEquations(centre, radius, true);
+      e.A(2, 2) += priorWeight;
+      e.g(2) += priorWeight * (radius - rExpected);
+      const Eigen::Vector3d step = -e.A.ldlt().solve(e.g);
       if (!step.allFinite())
         break;
       centre += step.head<2>();
@@ -238,7 +242,7 @@ RimFit fitRimCircle(const std::vector<RimPoint> &rim, const std::vector<int> &cl
         if (std::abs(residualOf(k, at, r, d)) > threshold)
           continue;
         ++n;
-        sectors |= 1u << std::clamp(static_cast<int>((std::atan2(d.y(), d.x()) + M_PI) / (2 * M_PI) * 16), 0, 15);
+        sectors |= 1u << sectorOf(d);
       }
       return std::make_pair(n, std::bitset<16>(sectors).count());
     };
@@ -256,14 +260,9 @@ RimFit fitRimCircle(const std::vector<RimPoint> &rim, const std::vector<int> &cl
   c.centre = origin + centre2.x() * e1 + centre2.y() * e2;
 
   // Our own residuals on the refined circle: PCL's inliers belong to the sampled model, before refinement.
-  constexpr int kSectors = 16;
   bool sector[kSectors] = {};
   int inward = 0;
   double sum = 0;
-  // The weighted Gauss-Newton information of the circle (centre, radius) on the inliers: the residual |q - c| - r
-  // changes by -u^T dc - dr, u the unit vector from the centre to q.
-  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
-  double weightedSquares = 0;
   for (std::size_t k = 0; k < cluster.size(); ++k) {
     Eigen::Vector2d d;
     const double residual = residualOf(k, centre2, c.radius, d);
@@ -271,19 +270,15 @@ RimFit fitRimCircle(const std::vector<RimPoint> &rim, const std::vector<int> &cl
       continue;
     ++c.inliers;
     sum += residual * residual;
-    const Eigen::Vector3d J(-d.x() / d.norm(), -d.y() / d.norm(), -1.0);
-    const double w = weightOf(k, d);
-    if (J.allFinite() && std::isfinite(w)) {
-      information += w * J * J.transpose();
-      weightedSquares += w * residual * residual;
-    }
-    const double angle = std::atan2(d.y(), d.x());
-    sector[std::clamp(static_cast<int>((angle + M_PI) / (2 * M_PI) * kSectors), 0, kSectors - 1)] = true;
+    sector[sectorOf(d)] = true;
     if (rim[cluster[k]].toOpening.dot(c.centre - rim[cluster[k]].p) > 0)
       ++inward;
   }
+  // The refined circle's information, with the prior's on the radius.
+  const NormalEquations fitted = normalEquations(centre2, c.radius, false);
+  Eigen::Matrix3d information = fitted.A;
   information(2, 2) += priorWeight;
-  weightedSquares += priorWeight * std::pow(c.radius - rExpected, 2);
+  const double weightedSquares = fitted.squares + priorWeight * std::pow(c.radius - rExpected, 2);
   c.rms = c.inliers ? std::sqrt(sum / c.inliers) : 0;
   const double systematicPixels =
       priorWeight > 0 ? std::min(params.rimSystematicPixels,
