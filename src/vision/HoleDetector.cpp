@@ -197,8 +197,12 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
                                       (footprint * 1.5));
   const auto clusters = clusterRim(rim, active.rimClusterPixels * footprint, std::max(8, minRim));
 
-  std::vector<RimCircle> holes;
-  std::vector<const std::vector<int> *> holeClusters; // each hole's rim
+  //! A rim that fits a hole, with the rim points it was fitted on (the radius prior may fit them again).
+  struct Opening {
+    RimCircle circle;
+    const std::vector<int> *rim;
+  };
+  std::vector<Opening> holes;
   std::string bestWhy = "no rim of a hole's size";
   std::optional<RimCheck> bestFailed;
   // Where no bore is sought, the wall's normal is the axis before any circle is fitted: the circle is weighed
@@ -218,18 +222,14 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
     const std::optional<RimCircle> &c = fit.circle;
     // One hole's rim split in two clusters must not count twice.
     bool merged = false;
-    for (RimCircle &h : holes)
-      if ((h.centre - c->centre).norm() < h.radius) {
-        if (c->inliers > h.inliers) {
-          h = *c;
-          holeClusters[static_cast<std::size_t>(&h - holes.data())] = &cluster;
-        }
+    for (Opening &h : holes)
+      if ((h.circle.centre - c->centre).norm() < h.circle.radius) {
+        if (c->inliers > h.circle.inliers)
+          h = {*c, &cluster};
         merged = true;
       }
-    if (!merged) {
-      holes.push_back(*c);
-      holeClusters.push_back(&cluster);
-    }
+    if (!merged)
+      holes.push_back({*c, &cluster});
   }
   if (holes.empty())
     return failed(HoleDetectionFailure::NoHoleSizedOpening,
@@ -242,13 +242,13 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
       return failed(HoleDetectionFailure::BadInput, "the expected position needs 3 coordinates");
     const Eigen::Vector3d expected(e[0], e[1], e[2]);
     for (std::size_t i = 1; i < holes.size(); ++i)
-      if ((holes[i].centre - expected).norm() < (holes[best].centre - expected).norm())
+      if ((holes[i].circle.centre - expected).norm() < (holes[best].circle.centre - expected).norm())
         best = i;
   } else if (holes.size() > 1) {
     return failed(HoleDetectionFailure::Ambiguous,
                   std::to_string(holes.size()) + " openings fit and no expected position is set");
   }
-  RimCircle mouth = holes[best];
+  RimCircle mouth = holes[best].circle;
 
   HoleDetection d;
   Eigen::Vector3d axis = plane->n, centre = mouth.centre;
@@ -283,7 +283,7 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
   }
   // The wall's normal is the axis: the mouth is a circle of the hole's known diameter (diameterSigma).
   if (source == AxisSource::WallNormal && active.diameterSigma > 0 && !priorFirst) {
-    const RimFit refit = fitRimCircle(rim, *holeClusters[best], *plane, K, active, true);
+    const RimFit refit = fitRimCircle(rim, *holes[best].rim, *plane, K, active, true);
     if (refit.circle) {
       mouth = *refit.circle;
       centre = mouth.centre;
