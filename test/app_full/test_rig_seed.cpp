@@ -3,6 +3,9 @@
 // its own noise, while one seed gives the same frames again.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <p2pvs/config/ServoConfig.h>
 #include <p2pvs/loop/Rig.h>
 

@@ -73,7 +73,7 @@ struct HoleDetectorParams {
   double rimEdgePixels = 3;
   /*!
     How well the hole's diameter is known (m, std): a bore is reamed to its nominal diameter within a few
-    hundredths of a millimetre. When the wall's normal is the hole's axis, the rim circle is refitted with its radius
+    hundredths of a millimetre. When the wall's normal is the hole's axis, the rim circle is fitted with its radius
     weighed against expectedDiameter / 2 by diameterSigma / 2 (fitRimCircle's radiusPrior). Seen from aside, as at
     the servo's goal view (0.6 m ahead, 0.15 m aside), the points measured in depth cover only the seen half of the
     rim, where a circle's radius and its centre along the view's tilt are one trade-off: on rendered frames of that
