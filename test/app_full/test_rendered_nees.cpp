@@ -23,8 +23,7 @@ TEST(RenderedNees, NearItsDimensionRoundTheGoalView)
   // The servo's last seconds: the camera within a few millimetres and half a degree of its goal.
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> shift(-2e-3, 2e-3), turn(-vpMath::rad(0.5), vpMath::rad(0.5));
-  int frames = 0;
-  double all = 0, position = 0, axis = 0;
+  p2pvs::test::NeesSums sums;
   for (unsigned int seed = 1; seed <= 60; ++seed) {
     const vpHomogeneousMatrix cMh =
         vpHomogeneousMatrix(shift(rng), shift(rng), shift(rng), turn(rng), turn(rng), turn(rng)) * c.desiredCMh;
@@ -33,16 +32,12 @@ TEST(RenderedNees, NearItsDimensionRoundTheGoalView)
     p2pvs::D435HoleSensor sensor(c.scene, d435, d.fps, p2pvs::servoDetectorParams(c, d), d.boreCheckEvery);
     if (!sensor.measure(c.wMh * cMh.inverse(), 0.0).found)
       continue;
-    const p2pvs::test::Nees n = p2pvs::test::detectionNees(sensor.lastDetection(), cMh);
-    ++frames;
-    all += n.all;
-    position += n.position;
-    axis += n.axis;
+    sums.add(p2pvs::test::detectionNees(sensor.lastDetection(), cMh));
   }
-  ASSERT_GE(frames, 55);
-  std::printf("  goal view, %d frames: mean NEES %.2f (dof 5), position %.2f (3), axis %.2f (2)\n", frames,
-              all / frames, position / frames, axis / frames);
+  ASSERT_GE(sums.frames, 55);
+  std::printf("  goal view, %d frames: mean NEES %.2f (dof 5), position %.2f (3), axis %.2f (2)\n", sums.frames,
+              sums.all / sums.frames, sums.position / sums.frames, sums.axis / sums.frames);
   // The analytic scene's band: a factor of two either way.
-  EXPECT_GT(all / frames, 2.5);
-  EXPECT_LT(all / frames, 10.0);
+  EXPECT_GT(sums.all / sums.frames, 2.5);
+  EXPECT_LT(sums.all / sums.frames, 10.0);
 }

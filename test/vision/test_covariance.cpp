@@ -20,18 +20,6 @@ using namespace p2pvs::test;
 namespace
 {
 
-struct NeesSums {
-  int frames = 0;
-  double all = 0, position = 0, axis = 0;
-  void add(const Nees &n)
-  {
-    ++frames;
-    all += n.all;
-    position += n.position;
-    axis += n.axis;
-  }
-};
-
 //! Random viewpoints of the servo's range (0.5 to 1 m, up to 0.2 m aside, turned up to 15 deg), one noise draw
 //! each, on a hole tilted by tiltDeg.
 NeesSums neesOverViewpoints(int frames, double tiltDeg, std::uint32_t seed)

@@ -51,4 +51,17 @@ inline Nees detectionNees(const HoleDetection &d, const vpHomogeneousMatrix &cMh
   return n;
 }
 
+//! Sums of Nees over frames, for their means.
+struct NeesSums {
+  int frames = 0;
+  double all = 0, position = 0, axis = 0;
+  void add(const Nees &n)
+  {
+    ++frames;
+    all += n.all;
+    position += n.position;
+    axis += n.axis;
+  }
+};
+
 } // namespace p2pvs::test
