@@ -165,13 +165,12 @@ void DepthPainter::colourPass(cv::Mat &panel)
     // pixel of the row in three, so that nothing past the panel's row is written.
     std::uint8_t *out = panel.ptr<std::uint8_t>(y);
     const std::uint32_t *lut = m_lut.data();
+    const auto packed = [&](int x) { return lut[steps[x] && mid[x] != 0 ? kStepEntry : mid[x]]; };
     for (int x = 0; x < W - 1; ++x) {
-      const std::uint16_t d = mid[x];
-      const std::uint32_t c = lut[steps[x] && d != 0 ? kStepEntry : d];
+      const std::uint32_t c = packed(x);
       std::memcpy(out + 3 * x, &c, 4);
     }
-    const std::uint16_t d = mid[W - 1];
-    const std::uint32_t c = lut[steps[W - 1] && d != 0 ? kStepEntry : d];
+    const std::uint32_t c = packed(W - 1);
     std::memcpy(out + 3 * (W - 1), &c, 3);
   }
 }
