@@ -11,6 +11,9 @@
 #   P2PVS=build/src/app/p2pvs       the program that captures
 #   P2PVS_CALIBRATE=$P2PVS          the program that calibrates (its `calibrate` command)
 #   TARGETS="apriltag_board chessboard"  ERRORS="none cell"
+#   REUSE=DIR          take each run's dataset from DIR/<run>/data (an earlier sweep's) instead of capturing it
+#   CALIBRATE_ARGS=""  extra arguments of `p2pvs calibrate` for the model-error runs (ERRORS=cell), e.g.
+#                      "--robot-accuracy 0.74,0.095" (the cell's robot, docs/calibration.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SEEDS=${SEEDS:-20}
@@ -48,9 +51,15 @@ else:
 yaml.safe_dump(c, open(dst, 'w'), sort_keys=False)
 PY
       echo "== $run" >&2
-      "$P2PVS" calibrate-capture "$run/capture.yaml" --out "$run/data" > "$run/capture.log" 2>&1
-      "$P2PVS_CALIBRATE" calibrate "$run/data" --out "$run/calib" --seed "$seed" --no-plots > "$run/calibrate.log" 2>&1 ||
-        echo "   calibrate failed: $run/calibrate.log" >&2
+      if [ -n "${REUSE:-}" ]; then
+        ln -s "$(cd "$REUSE/${target}_${error}_${seed}/data" && pwd)" "$run/data"
+      else
+        "$P2PVS" calibrate-capture "$run/capture.yaml" --out "$run/data" > "$run/capture.log" 2>&1
+      fi
+      extra=()
+      if [ "$error" = cell ]; then read -r -a extra <<< "${CALIBRATE_ARGS:-}"; fi
+      "$P2PVS_CALIBRATE" calibrate "$run/data" --out "$run/calib" --seed "$seed" --no-plots "${extra[@]}" \
+        > "$run/calibrate.log" 2>&1 || echo "   calibrate failed: $run/calibrate.log" >&2
     done
   done
 done

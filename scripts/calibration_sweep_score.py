@@ -3,7 +3,9 @@
 """Scores the runs of scripts/calibration_sweep.sh: the recovered eMc (calib/eMc.yaml) against the simulator's true
 mount (data/eMc_true.yaml), per target and robot: median and 95th percentile of the translation (mm) and rotation
 (deg) errors, and in how many runs the truth lies inside the calibration's 95% region (calib/calibration.json's
-bootstrap covariance, delta^T S^+ delta < chi2(6, 0.95) = 12.59)."""
+covariance, delta^T S^+ delta < chi2(6, 0.95) = 12.59; with --robot-accuracy also the bootstrap's alone), the
+reported flange poses' error (data/truth.yaml: the robot's accuracy, RMS over the stations) and the views flagged
+outlier_pose."""
 import glob
 import json
 import math
@@ -75,7 +77,8 @@ def main(out):
         est, true = os.path.join(run, 'calib', 'eMc.yaml'), os.path.join(run, 'data', 'eMc_true.yaml')
         name = os.path.basename(run)
         key = name.rsplit('_', 1)[0]
-        g = groups.setdefault(key, {'t': [], 'r': [], 'inside': 0, 'with_region': 0, 'failed': 0, 'fmm': [], 'fdeg': []})
+        g = groups.setdefault(key, {'t': [], 'r': [], 'inside': 0, 'with_region': 0, 'failed': 0, 'fmm': [], 'fdeg': [],
+                                    'boot_inside': 0, 'with_boot': 0, 'flagged': [], 'views': 0})
         tr = os.path.join(run, 'data', 'truth.yaml')
         if os.path.exists(tr):
             for p in yaml.safe_load(open(tr))['poses']:
@@ -92,18 +95,32 @@ def main(out):
         g['r'].append(math.degrees(math.sqrt(sum(x * x for x in dr))))
         js = os.path.join(run, 'calib', 'calibration.json')
         if os.path.exists(js):
-            S = json.load(open(js)).get('uncertainty', {}).get('covariance')
+            j = json.load(open(js))
+            S = j.get('uncertainty', {}).get('covariance')
             if S:
                 g['with_region'] += 1
                 g['inside'] += pinv_quadratic(S, dt + dr) < 12.59
+            # With --robot-accuracy the bootstrap's own covariance is kept beside the total.
+            B = j.get('uncertainty', {}).get('robot_accuracy', {}).get('bootstrap_covariance') or S
+            if B:
+                g['with_boot'] += 1
+                g['boot_inside'] += pinv_quadratic(B, dt + dr) < 12.59
+            per = j.get('residuals', {}).get('per_pose', [])
+            g['views'] += len(per)
+            g['flagged'] += ['%s:%d' % (name.rsplit('_', 1)[1], p['index']) for p in per if p.get('outlier')]
     print('| target, robot | runs | eMc translation error median / p95 (mm) | rotation median / p95 (deg) | '
-          'truth in the 95% region | reported flange off the true, median / max (mm; deg) |')
-    print('|---|---|---|---|---|---|')
+          'truth in the 95% region | in the bootstrap\'s alone | reported flange off the true, median / max / RMS '
+          '(mm; deg) | views flagged outlier_pose (seed:index) |')
+    print('|---|---|---|---|---|---|---|---|')
+    rms = lambda v: math.sqrt(sum(x * x for x in v) / len(v)) if v else 0.0
     for key, g in sorted(groups.items()):
-        print('| %s | %d (%d failed) | %.3f / %.3f | %.4f / %.4f | %d of %d | %.3f / %.3f; %.4f / %.4f |' %
+        print('| %s | %d (%d failed) | %.3f / %.3f | %.4f / %.4f | %d of %d | %d of %d | '
+              '%.3f / %.3f / %.3f; %.4f / %.4f / %.4f | %d of %d %s |' %
               (key, len(g['t']), g['failed'], percentile(g['t'], 0.5), percentile(g['t'], 0.95),
-               percentile(g['r'], 0.5), percentile(g['r'], 0.95), g['inside'], g['with_region'],
-               percentile(g['fmm'], 0.5), max(g['fmm'] or [0]), percentile(g['fdeg'], 0.5), max(g['fdeg'] or [0])))
+               percentile(g['r'], 0.5), percentile(g['r'], 0.95), g['inside'], g['with_region'], g['boot_inside'],
+               g['with_boot'], percentile(g['fmm'], 0.5), max(g['fmm'] or [0]), rms(g['fmm']),
+               percentile(g['fdeg'], 0.5), max(g['fdeg'] or [0]), rms(g['fdeg']), len(g['flagged']), g['views'],
+               ' '.join(g['flagged'])))
 
 
 if __name__ == '__main__':

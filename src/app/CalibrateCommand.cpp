@@ -44,6 +44,8 @@ struct CalibrateOptions {
   unsigned int seed = 1;
   unsigned int bootstrap = 200;
   bool noPlots = false;
+  std::string robotAccuracy; //!< MM,DEG
+  double accuracyMm = 0, accuracyDeg = 0;
 };
 
 CalibrationTarget targetOf(const CalibrateOptions &o)
@@ -90,6 +92,18 @@ std::string kukaLine(const vpHomogeneousMatrix &M)
   s << std::fixed << "[" << std::setprecision(6) << k[0] << ", " << k[1] << ", " << k[2] << ", " << std::setprecision(4)
     << k[3] << ", " << k[4] << ", " << k[5] << "]";
   return s.str();
+}
+
+nlohmann::json matrixJson(const vpMatrix &M)
+{
+  nlohmann::json rows = nlohmann::json::array();
+  for (unsigned a = 0; a < M.getRows(); ++a) {
+    std::vector<double> row(M.getCols());
+    for (unsigned b = 0; b < M.getCols(); ++b)
+      row[b] = M[a][b];
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 nlohmann::json targetJson(const CalibrationTarget &t)
@@ -148,6 +162,10 @@ nlohmann::json reportJson(const CalibrateOptions &o, const CalibrationDataset &d
                    {"translation_mm", p.translationMm},
                    {"loo_rotation_deg", number(p.looRotationDeg)},
                    {"loo_translation_mm", number(p.looTranslationMm)},
+                   {"loo_rotation_ratio", number(p.looRotationRatio)},
+                   {"loo_translation_ratio", number(p.looTranslationRatio)},
+                   {"noise_rotation_ratio", number(p.noiseRotationRatio)},
+                   {"noise_translation_ratio", number(p.noiseTranslationRatio)},
                    {"outlier", p.outlier}});
   j["residuals"] = {
       {"rms_rotation_deg", h.rmsRotationDeg}, {"rms_translation_mm", h.rmsTranslationMm}, {"per_pose", per}};
@@ -174,6 +192,15 @@ nlohmann::json reportJson(const CalibrateOptions &o, const CalibrationDataset &d
     u["rotation_sd_deg"] = sdR;
     u["translation_95_mm"] = h.uncertainty.translation95Mm;
     u["rotation_95_deg"] = h.uncertainty.rotation95Deg;
+  }
+  if (h.uncertainty.systematicCovariance.getRows() == 6) {
+    u["method"] = "bootstrap over the poses + the robot's stated accuracy as a flange error constant over the poses";
+    u["robot_accuracy"] = {{"translation_mm", o.accuracyMm},
+                           {"rotation_deg", o.accuracyDeg},
+                           {"systematic_covariance", matrixJson(h.uncertainty.systematicCovariance)},
+                           {"bootstrap_covariance", matrixJson(h.uncertainty.bootstrapCovariance)},
+                           {"bootstrap_translation_95_mm", h.uncertainty.bootstrapTranslation95Mm},
+                           {"bootstrap_rotation_95_deg", h.uncertainty.bootstrapRotation95Deg}};
   }
   j["uncertainty"] = u;
   j["rotation_spread"] = {{"max_relative_rotation_deg", h.spread.maxRelativeAngleDeg},
@@ -265,7 +292,9 @@ void printSummary(const CalibrationReport &r, const std::optional<vpHomogeneousM
   std::cout << "residual rMo RMS: " << h.rmsRotationDeg << " deg, " << h.rmsTranslationMm << " mm\n";
   if (h.uncertainty.covariance.getRows() == 6)
     std::cout << "95% region: translation " << h.uncertainty.translation95Mm << " mm, rotation "
-              << h.uncertainty.rotation95Deg << " deg (bootstrap, " << h.uncertainty.samples << " resamples)\n";
+              << h.uncertainty.rotation95Deg << " deg (bootstrap, " << h.uncertainty.samples << " resamples"
+              << (h.uncertainty.systematicCovariance.getRows() == 6 ? ", and the robot's stated accuracy" : "")
+              << ")\n";
   for (const CalibrationWarning &w : r.warnings)
     std::cerr << "warning: " << w.name << ": " << w.message << "\n";
   if (eMt)
@@ -283,7 +312,21 @@ int runCalibrate(const CalibrateOptions &o)
       return 2;
     }
   }
+  CalibrateOptions opts = o;
+  if (!o.robotAccuracy.empty()) {
+    char rest = 0;
+    if (std::sscanf(o.robotAccuracy.c_str(), "%lf,%lf%c", &opts.accuracyMm, &opts.accuracyDeg, &rest) != 2 ||
+        !std::isfinite(opts.accuracyMm) || !std::isfinite(opts.accuracyDeg) || opts.accuracyMm < 0 ||
+        opts.accuracyDeg < 0 || (opts.accuracyMm == 0 && opts.accuracyDeg == 0)) {
+      std::cerr << "error: --robot-accuracy: expected MM,DEG (the flange's RMS position and rotation error, >= 0, "
+                   "not both 0), got '"
+                << o.robotAccuracy << "'" << std::endl;
+      return 2;
+    }
+  }
   CalibrationSettings settings;
+  settings.handEye.robotAccuracyMm = opts.accuracyMm;
+  settings.handEye.robotAccuracyDeg = opts.accuracyDeg;
   settings.handEye.seed = o.seed;
   settings.handEye.bootstrap = o.bootstrap;
   CalibrationReport report;
@@ -303,7 +346,7 @@ int runCalibrate(const CalibrateOptions &o)
                        (out.filename().string() + ".tmp-" + std::to_string(getpid()));
   fs::remove_all(tmp);
   fs::create_directories(tmp);
-  writeOutputs(tmp, o, dataset, target, report, eMt);
+  writeOutputs(tmp, opts, dataset, target, report, eMt);
   if (!o.noPlots && runPlotScript("plot_calibration.py", tmp.string()) != 0) {
     fs::remove_all(tmp);
     std::cerr << "error: the residual plot could not be made (scripts/plot_calibration.py with /usr/bin/python3 and "
@@ -346,6 +389,9 @@ void addCalibrateCommand(CLI::App &app)
   sub->add_option("--seed", o->seed, "The bootstrap's seed")->capture_default_str();
   sub->add_option("--bootstrap", o->bootstrap, "Bootstrap resamples for the uncertainty (0: none)")
       ->capture_default_str();
+  sub->add_option("--robot-accuracy", o->robotAccuracy,
+                  "MM,DEG: the robot's absolute accuracy, the RMS over the workspace of its reported flange pose's "
+                  "position and rotation error; added to the uncertainty as a flange error common to all poses");
   sub->add_flag("--no-plots", o->noPlots, "Do not draw residuals.png");
   sub->callback([o]() { throw CLI::RuntimeError(runCalibrate(*o)); });
 }

@@ -56,6 +56,7 @@ CalibrationReport calibrateDataset(const CalibrationDataset &dataset, const Cali
   CalibrationReport report;
   std::vector<vpHomogeneousMatrix> cMo, rMe;
   std::vector<int> indices;
+  std::vector<PoseNoise> noise;
   bool symmetricWarned = false;
   for (const DatasetView &v : dataset.views) {
     const vpImage<unsigned char> I = readImage(v.imageFile);
@@ -82,6 +83,7 @@ CalibrationReport calibrateDataset(const CalibrationDataset &dataset, const Cali
         cMo.push_back(r.pose.cMo);
         rMe.push_back(v.rMe);
         indices.push_back(v.index);
+        noise.push_back({r.pose.translationSdMm, r.pose.rotationSdDeg});
       } else {
         r.refusal = r.pose.refusal;
         r.message = r.pose.message;
@@ -101,7 +103,7 @@ CalibrationReport calibrateDataset(const CalibrationDataset &dataset, const Cali
                                                 std::to_string(kMinViews) + " are needed" + why);
   }
   try {
-    report.handEye = solveHandEye(cMo, rMe, indices, settings.handEye);
+    report.handEye = solveHandEye(cMo, rMe, indices, settings.handEye, noise);
   } catch (const CalibrationError &e) { // the pose set's fault: name the dataset it came from
     throw CalibrationError(e.name(), dataset.folder + ": " + e.what());
   }

@@ -120,6 +120,20 @@ std::vector<size_t> outliers(const std::vector<double> &v, double ratio, double 
   return out;
 }
 
+//! sqrt(chi2(3, 0.95) lambda_max) of the 3x3 block of S at (off, off).
+double largestSemiAxis(const vpMatrix &S6, unsigned off)
+{
+  vpMatrix S(3, 3);
+  for (unsigned i = 0; i < 3; ++i)
+    for (unsigned j = 0; j < 3; ++j)
+      S[i][j] = 0.5 * (S6[off + i][off + j] + S6[off + j][off + i]);
+  const vpColVector ev = S.eigenValues();
+  double m = 0;
+  for (unsigned i = 0; i < ev.size(); ++i)
+    m = std::max(m, ev[i]);
+  return std::sqrt(kChi2_3_95 * m);
+}
+
 HandEyeUncertainty bootstrap(const std::vector<vpHomogeneousMatrix> &cMo, const std::vector<vpHomogeneousMatrix> &rMe,
                              const vpHomogeneousMatrix &eMc, const HandEyeSettings &settings)
 {
@@ -159,23 +173,50 @@ HandEyeUncertainty bootstrap(const std::vector<vpHomogeneousMatrix> &cMo, const 
         u.covariance[i][j] += e[i] * e[j];
   }
   u.covariance /= static_cast<double>(deltas.size() - 1);
-  auto largest = [&](unsigned off) {
-    vpMatrix S(3, 3);
-    for (unsigned i = 0; i < 3; ++i)
-      for (unsigned j = 0; j < 3; ++j)
-        S[i][j] = u.covariance[off + i][off + j];
-    const vpColVector ev = S.eigenValues();
-    double m = 0;
-    for (unsigned i = 0; i < ev.size(); ++i)
-      m = std::max(m, ev[i]);
-    return std::sqrt(kChi2_3_95 * m);
-  };
-  u.translation95Mm = 1000 * largest(0);
-  u.rotation95Deg = vpMath::deg(largest(3));
+  u.translation95Mm = 1000 * largestSemiAxis(u.covariance, 0);
+  u.rotation95Deg = vpMath::deg(largestSemiAxis(u.covariance, 3));
   return u;
 }
 
+//! Adds the robot's stated accuracy to the bootstrap's uncertainty as a systematic flange error.
+void addRobotAccuracy(HandEyeUncertainty &u, const vpHomogeneousMatrix &eMc, const HandEyeSettings &settings)
+{
+  u.systematicCovariance = systematicFlangeCovariance(eMc, settings.robotAccuracyMm, settings.robotAccuracyDeg);
+  u.bootstrapCovariance = u.covariance;
+  u.bootstrapTranslation95Mm = u.translation95Mm;
+  u.bootstrapRotation95Deg = u.rotation95Deg;
+  u.covariance =
+      u.bootstrapCovariance.getRows() == 6 ? u.bootstrapCovariance + u.systematicCovariance : u.systematicCovariance;
+  u.translation95Mm = 1000 * largestSemiAxis(u.covariance, 0);
+  u.rotation95Deg = vpMath::deg(largestSemiAxis(u.covariance, 3));
+}
+
 } // namespace
+
+vpMatrix systematicFlangeCovariance(const vpHomogeneousMatrix &eMc, double accuracyMm, double accuracyDeg)
+{
+  // A flange error D = (R_D = exp(phi), p) constant over the poses: the reported poses are rMe D, and
+  // rMe D X' cMo = rMo holds with X' = D^-1 eMc: t' = t - p + [t]x phi, R^T R' = exp(-R^T phi).
+  const vpRotationMatrix R = eMc.getRotationMatrix();
+  const vpTranslationVector t = eMc.getTranslationVector();
+  vpMatrix J(6, 6, 0.0);
+  for (unsigned i = 0; i < 3; ++i) {
+    J[i][i] = -1;
+    for (unsigned j = 0; j < 3; ++j)
+      J[3 + i][3 + j] = -R[j][i];
+  }
+  J[0][4] = -t[2], J[0][5] = t[1];
+  J[1][3] = t[2], J[1][5] = -t[0];
+  J[2][3] = -t[1], J[2][4] = t[0];
+  // The stated figure is the RMS length of a 3-vector: per axis, isotropic, its variance is a^2 / 3.
+  const double sp = 1e-3 * accuracyMm / std::sqrt(3.0), sr = vpMath::rad(accuracyDeg) / std::sqrt(3.0);
+  vpMatrix F(6, 6, 0.0);
+  for (unsigned i = 0; i < 3; ++i) {
+    F[i][i] = sp * sp;
+    F[3 + i][3 + i] = sr * sr;
+  }
+  return J * F * J.t();
+}
 
 vpColVector handEyeDeviation(const vpHomogeneousMatrix &eMc, const vpHomogeneousMatrix &other)
 {
@@ -224,10 +265,11 @@ std::vector<PoseResidual> baseResiduals(const std::vector<vpHomogeneousMatrix> &
 }
 
 HandEyeResult solveHandEye(const std::vector<vpHomogeneousMatrix> &cMo, const std::vector<vpHomogeneousMatrix> &rMe,
-                           const std::vector<int> &indices, const HandEyeSettings &settings)
+                           const std::vector<int> &indices, const HandEyeSettings &settings,
+                           const std::vector<PoseNoise> &noise)
 {
   const size_t n = cMo.size();
-  if (n != rMe.size() || n != indices.size())
+  if (n != rMe.size() || n != indices.size() || (!noise.empty() && noise.size() != n))
     throw std::invalid_argument("solveHandEye: cMo, rMe and indices differ in size");
   if (n < kMinViews)
     throw CalibrationError("too_few_views", "only " + std::to_string(n) +
@@ -287,15 +329,36 @@ HandEyeResult solveHandEye(const std::vector<vpHomogeneousMatrix> &cMo, const st
       looR[i] = angleDeg(vpRotationMatrix::mean(R).t() * rMo.getRotationMatrix());
       looT[i] = 1000 * (rMo.getTranslationVector() - vpTranslationVector::mean(t)).frobeniusNorm();
     }
+  // Residuals against what each view's own corner noise explains: a far, tilted or blurred view has a larger
+  // residual without being wrong, and is judged by that too (docs/calibration.md#warnings-and-errors).
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> zR(n, nan), zT(n, nan);
+  if (!noise.empty())
+    for (size_t i = 0; i < n; ++i) {
+      if (noise[i].rotationDeg > 0)
+        zR[i] = looR[i] / noise[i].rotationDeg;
+      if (noise[i].translationMm > 0)
+        zT[i] = looT[i] / noise[i].translationMm;
+    }
+  const double mR = median(looR), mT = median(looT), mzR = median(zR), mzT = median(zT);
   for (size_t i = 0; i < n; ++i) {
-    res.residuals[i].looRotationDeg = looR[i];
-    res.residuals[i].looTranslationMm = looT[i];
+    PoseResidual &p = res.residuals[i];
+    p.looRotationDeg = looR[i];
+    p.looTranslationMm = looT[i];
+    p.looRotationRatio = looR[i] / mR;
+    p.looTranslationRatio = looT[i] / mT;
+    p.noiseRotationRatio = zR[i] / mzR;
+    p.noiseTranslationRatio = zT[i] / mzT;
   }
   std::set<size_t> flagged;
-  for (size_t i : outliers(looR, settings.outlierRatio, 1e-4))
-    flagged.insert(i);
-  for (size_t i : outliers(looT, settings.outlierRatio, 1e-3))
-    flagged.insert(i);
+  auto judge = [&](const std::vector<double> &loo, const std::vector<double> &z, double floor) {
+    const std::vector<size_t> byNoise = outliers(z, settings.outlierRatio, 0.0);
+    for (size_t i : outliers(loo, settings.outlierRatio, floor))
+      if (noise.empty() || std::find(byNoise.begin(), byNoise.end(), i) != byNoise.end())
+        flagged.insert(i);
+  };
+  judge(looR, zR, 1e-4);
+  judge(looT, zT, 1e-3);
   for (size_t i : flagged) {
     res.residuals[i].outlier = true;
     char msg[256];
@@ -319,6 +382,8 @@ HandEyeResult solveHandEye(const std::vector<vpHomogeneousMatrix> &cMo, const st
 
   if (settings.bootstrap > 0)
     res.uncertainty = bootstrap(cMo, rMe, res.eMc, settings);
+  if (settings.robotAccuracyMm > 0 || settings.robotAccuracyDeg > 0)
+    addRobotAccuracy(res.uncertainty, res.eMc, settings);
   return res;
 }
 

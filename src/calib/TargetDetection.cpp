@@ -49,6 +49,24 @@ double patchMean(const cv::Mat &img, const cv::Point2d &p)
   return sum / n;
 }
 
+/*!
+  cornerSubPix with a window that stays inside the squares next to each corner: its half-size is 40% of the shortest
+  spacing between neighbouring corners, at most 5 px (an 11 x 11 window), at least 2 px.
+*/
+void refineCorners(const cv::Mat &img, std::vector<cv::Point2f> &corners, int cols)
+{
+  double spacing = 1e9;
+  for (size_t k = 0; k < corners.size(); ++k) {
+    if ((k + 1) % static_cast<size_t>(cols) != 0)
+      spacing = std::min(spacing, static_cast<double>(cv::norm(corners[k + 1] - corners[k])));
+    if (k + static_cast<size_t>(cols) < corners.size())
+      spacing = std::min(spacing, static_cast<double>(cv::norm(corners[k + static_cast<size_t>(cols)] - corners[k])));
+  }
+  const int half = std::clamp(static_cast<int>(0.4 * spacing), 2, 5);
+  cv::cornerSubPix(img, corners, cv::Size(half, half), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 0.001));
+}
+
 TargetObservation detectChessboard(const vpImage<unsigned char> &I, const CalibrationTarget &t)
 {
   TargetObservation obs;
@@ -56,11 +74,17 @@ TargetObservation detectChessboard(const vpImage<unsigned char> &I, const Calibr
   vpImageConvert::convert(I, img);
   std::vector<cv::Point2f> corners;
   const cv::Size size(t.cols, t.rows);
-  if (!cv::findChessboardCornersSB(img, size, corners, cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY) ||
-      corners.size() != static_cast<size_t>(t.cols * t.rows)) {
+  const size_t expected = static_cast<size_t>(t.cols * t.rows);
+  // The sector-based detector finds the board (more often than the classic one, and about 20 times faster on these
+  // noisy images); its own corners are up to 0.2 px off on tilted views, cornerSubPix's are the classic detector's
+  // refined ones to 1e-3 px (docs/calibration.md).
+  const bool found =
+      cv::findChessboardCornersSB(img, size, corners, cv::CALIB_CB_EXHAUSTIVE) && corners.size() == expected;
+  if (!found) {
     obs.reason = "no " + std::to_string(t.cols) + "x" + std::to_string(t.rows) + " chessboard found";
     return obs;
   }
+  refineCorners(img, corners, t.cols);
   std::vector<cv::Point2f> board;
   for (int r = 0; r < t.rows; ++r)
     for (int c = 0; c < t.cols; ++c)

@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include <p2pvs/calib/ViewPose.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include <opencv2/calib3d.hpp>
+#include <visp3/core/vpMath.h>
+#include <visp3/core/vpMatrix.h>
 #include <visp3/core/vpMeterPixelConversion.h>
 #include <visp3/core/vpPixelMeterConversion.h>
 #include <visp3/core/vpPoint.h>
@@ -34,6 +37,42 @@ vpHomogeneousMatrix fromCv(const cv::Mat &rvec, const cv::Mat &tvec)
     M[r][3] = tvec.at<double>(r);
   }
   return M;
+}
+
+//! The corners' noise propagated to cMo (ViewPose::translationSdMm, rotationSdDeg).
+void poseNoise(const TargetObservation &obs, const vpCameraParameters &cam, ViewPose &out)
+{
+  const size_t n = obs.pixels.size();
+  if (n < 4)
+    return;
+  const double sigma = out.rmsPx * std::sqrt(static_cast<double>(n) / (2.0 * n - 6.0));
+  const vpRotationMatrix R = out.cMo.getRotationMatrix();
+  const vpTranslationVector t = out.cMo.getTranslationVector();
+  vpMatrix JtJ(6, 6, 0.0);
+  for (size_t k = 0; k < n; ++k) {
+    const vpColVector X({obs.boardPoints[k][0], obs.boardPoints[k][1], obs.boardPoints[k][2]});
+    const vpColVector RX = R * X;
+    const vpColVector p = RX + vpColVector(t);
+    if (p[2] <= 0)
+      return;
+    // d(pixel)/d(p), then d(p)/d(dt, dw) = [I, -[RX]x].
+    vpMatrix Jp(2, 3, 0.0);
+    Jp[0][0] = cam.get_px() / p[2];
+    Jp[0][2] = -cam.get_px() * p[0] / (p[2] * p[2]);
+    Jp[1][1] = cam.get_py() / p[2];
+    Jp[1][2] = -cam.get_py() * p[1] / (p[2] * p[2]);
+    vpMatrix D(3, 6, 0.0);
+    for (unsigned i = 0; i < 3; ++i)
+      D[i][i] = 1;
+    D[0][4] = RX[2], D[0][5] = -RX[1];
+    D[1][3] = -RX[2], D[1][5] = RX[0];
+    D[2][3] = RX[1], D[2][4] = -RX[0];
+    const vpMatrix J = Jp * D;
+    JtJ += J.t() * J;
+  }
+  const vpMatrix S = JtJ.pseudoInverse(1e-15) * (sigma * sigma);
+  out.translationSdMm = 1000 * std::sqrt(std::max(0.0, S[0][0] + S[1][1] + S[2][2]));
+  out.rotationSdDeg = vpMath::deg(std::sqrt(std::max(0.0, S[3][3] + S[4][4] + S[5][5])));
 }
 
 } // namespace
@@ -129,6 +168,7 @@ ViewPose estimateViewPose(const TargetObservation &obs, const vpCameraParameters
                   std::to_string(out.ambiguityRatio) + " < " + std::to_string(ambiguityRatio) + ")";
     return out;
   }
+  poseNoise(obs, cam, out);
   out.ok = true;
   return out;
 }

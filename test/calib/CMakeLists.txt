@@ -9,7 +9,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc aruco)
 p2pvs_add_test(test_calib
   SOURCES test_handeye.cpp test_visp_tutorial.cpp test_drawn.cpp test_target_file.cpp
   LIBS p2pvs_calib opencv_aruco
-  TEST_LABELS "fast:^(HandEye\\.(Exact|OneCorrupted|Rotations|Pure|Fewer|Small)|ViewPose\\.|VispTutorial\\.|DrawnTarget\\.|TargetFile\\.)"
+  TEST_LABELS "fast:^(HandEye\\.(Exact|OneCorrupted|Rotations|Pure|Fewer|Small|AConstant|ANoisier)|ViewPose\\.|VispTutorial\\.|DrawnTarget\\.|TargetFile\\.)"
   TIMEOUT 300)
 # This folder's support/ beside test/support/.
 target_include_directories(test_calib PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

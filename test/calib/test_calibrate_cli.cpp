@@ -3,6 +3,8 @@
 // recovered mount and the servo's cMt against the truth, and each bad input refused with exit 2 and nothing written.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -175,6 +177,31 @@ TEST_F(CalibrateCli, ABadTargetOrOptionIsRefused)
   expectRefused(d, "'square'");
   expectRefused(d, "--chessboard", "--chessboard 9by6 --square 0.03");
   expectRefused(d, "--tool", "--tool 1,2,3");
+  expectRefused(d, "--robot-accuracy", "--robot-accuracy 0.7");
+  expectRefused(d, "--robot-accuracy", "--robot-accuracy -0.7,0.1");
+}
+
+TEST_F(CalibrateCli, TheRobotsStatedAccuracyIsAddedToTheUncertainty)
+{
+  const fs::path out = tempDir("test_calibrate_cli", "accuracy");
+  const CliRun r = runP2pvs("calibrate " + s_dir.string() + " --out " + out.string() +
+                            " --no-plots --bootstrap 30 --robot-accuracy 0.74,0.095");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("the robot's stated accuracy"), std::string::npos) << r.output;
+  std::ifstream jf(out / "calibration.json");
+  const nlohmann::json j = nlohmann::json::parse(jf);
+  const nlohmann::json &u = j["uncertainty"];
+  ASSERT_TRUE(u.contains("robot_accuracy")) << u.dump();
+  EXPECT_DOUBLE_EQ(u["robot_accuracy"]["translation_mm"].get<double>(), 0.74);
+  EXPECT_DOUBLE_EQ(u["robot_accuracy"]["rotation_deg"].get<double>(), 0.095);
+  const nlohmann::json &S = u["covariance"], &B = u["robot_accuracy"]["bootstrap_covariance"],
+                       &Y = u["robot_accuracy"]["systematic_covariance"];
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b)
+      EXPECT_NEAR(S[a][b].get<double>(), B[a][b].get<double>() + Y[a][b].get<double>(), 1e-15);
+  // A 0.74 mm flange error moves the mount by as much: the translation's region grows by at least that.
+  EXPECT_GT(u["translation_95_mm"].get<double>(), u["robot_accuracy"]["bootstrap_translation_95_mm"].get<double>());
+  EXPECT_GT(std::sqrt(Y[0][0].get<double>() + Y[1][1].get<double>() + Y[2][2].get<double>()), 0.74e-3);
 }
 
 TEST_F(CalibrateCli, AnAprilTagBoardDatasetGivesTheMountToo)

@@ -21,6 +21,7 @@ namespace
 struct PoseSet {
   std::vector<vpHomogeneousMatrix> cMo, rMe, cMoTrue;
   std::vector<int> indices;
+  std::vector<PoseNoise> noise;
 };
 
 //! cMo estimated from noisy corners (as a real image gives them) and the exact rMe of each view.
@@ -32,6 +33,7 @@ PoseSet poseSet(const SyntheticCell &cell, const std::vector<vpHomogeneousMatrix
     const ViewPose p = estimateViewPose(observe(cell, cMo, sigma, rng), cell.cam);
     EXPECT_TRUE(p.ok) << "view " << i << ": " << p.message;
     s.cMo.push_back(p.cMo);
+    s.noise.push_back({p.translationSdMm, p.rotationSdDeg});
     s.cMoTrue.push_back(cMo);
     s.rMe.push_back(cell.rMo * oMc[i] * cell.eMc.inverse());
     s.indices.push_back(static_cast<int>(i) + 1);
@@ -126,6 +128,106 @@ TEST(HandEye, OneCorruptedPoseOfFifteenIsFlaggedByItsIndex)
   }
 }
 
+// A flange error constant over the poses (the reported poses rMe D) moves the solution by D^-1 and nothing in the
+// data shows it: the systematic term's Jacobian, checked column by column against the solver's own response.
+TEST(HandEye, AConstantFlangeErrorMovesTheMountAsTheSystematicTermSays)
+{
+  SyntheticCell cell;
+  std::mt19937 rng(5);
+  const PoseSet s = poseSet(cell, spreadViews(cell, 15, rng), 0.0, rng);
+  HandEyeSettings settings;
+  settings.bootstrap = 0;
+  const double hT = 1e-3, hR = vpMath::rad(0.05); // 1 mm, 0.05 deg: small against the pose set, exact data
+  vpMatrix Jnum(6, 6);
+  for (unsigned k = 0; k < 6; ++k) {
+    vpColVector e(6, 0.0);
+    e[k] = k < 3 ? hT : hR;
+    const vpHomogeneousMatrix D(e[0], e[1], e[2], e[3], e[4], e[5]);
+    std::vector<vpHomogeneousMatrix> rMe;
+    for (const vpHomogeneousMatrix &M : s.rMe)
+      rMe.push_back(M * D);
+    const HandEyeResult r = solveHandEye(s.cMo, rMe, s.indices, settings);
+    const vpColVector d = handEyeDeviation(cell.eMc, r.eMc);
+    for (unsigned i = 0; i < 6; ++i)
+      Jnum[i][k] = d[i] / e[k];
+  }
+  // The stated accuracy is an RMS length: per axis a / sqrt(3).
+  const double aMm = 0.74, aDeg = 0.095;
+  vpMatrix F(6, 6, 0.0);
+  for (unsigned i = 0; i < 3; ++i) {
+    F[i][i] = std::pow(1e-3 * aMm, 2) / 3;
+    F[3 + i][3 + i] = std::pow(vpMath::rad(aDeg), 2) / 3;
+  }
+  const vpMatrix expected = Jnum * F * Jnum.t();
+  const vpMatrix S = systematicFlangeCovariance(cell.eMc, aMm, aDeg);
+  double scale = 0;
+  for (unsigned i = 0; i < 6; ++i)
+    scale = std::max(scale, std::sqrt(expected[i][i]));
+  for (unsigned i = 0; i < 6; ++i)
+    for (unsigned j = 0; j < 6; ++j)
+      EXPECT_NEAR(S[i][j], expected[i][j], 0.02 * std::sqrt(expected[i][i] * expected[j][j]) + 1e-4 * scale * scale)
+          << "(" << i << ", " << j << ")";
+
+  // Given the accuracy, the covariance is the bootstrap's (the same resamples) plus this term.
+  PoseSet noisy = poseSet(cell, spreadViews(cell, 15, rng), 0.2, rng);
+  HandEyeSettings b;
+  b.bootstrap = 40;
+  const HandEyeResult plain = solveHandEye(noisy.cMo, noisy.rMe, noisy.indices, b);
+  b.robotAccuracyMm = aMm;
+  b.robotAccuracyDeg = aDeg;
+  const HandEyeResult with = solveHandEye(noisy.cMo, noisy.rMe, noisy.indices, b);
+  const vpMatrix Sys = systematicFlangeCovariance(with.eMc, aMm, aDeg);
+  for (unsigned i = 0; i < 6; ++i)
+    for (unsigned j = 0; j < 6; ++j) {
+      EXPECT_DOUBLE_EQ(with.uncertainty.bootstrapCovariance[i][j], plain.uncertainty.covariance[i][j]);
+      EXPECT_NEAR(with.uncertainty.covariance[i][j], plain.uncertainty.covariance[i][j] + Sys[i][j], 1e-18);
+    }
+  EXPECT_GT(with.uncertainty.translation95Mm, plain.uncertainty.translation95Mm);
+  EXPECT_EQ(plain.uncertainty.systematicCovariance.getRows(), 0u);
+}
+
+// A blurred view (its corners 6 times noisier) has a larger residual without being wrong: judged against its own
+// corner noise it is not an outlier; a flange pose off by 5 mm and 2 degrees still is.
+TEST(HandEye, ANoisierViewIsJudgedByItsOwnNoiseACorruptedPoseIsStillFlagged)
+{
+  SyntheticCell cell;
+  int rawFlagsNoisy = 0;
+  for (int seed = 0; seed < 3; ++seed) {
+    std::mt19937 rng(300 + seed);
+    const std::vector<vpHomogeneousMatrix> oMc = spreadViews(cell, 15, rng);
+    std::vector<vpHomogeneousMatrix> cMo, rMe;
+    std::vector<PoseNoise> noise;
+    std::vector<int> indices;
+    const size_t blurred = 2 + static_cast<size_t>(seed), bad = 9;
+    for (size_t i = 0; i < oMc.size(); ++i) {
+      const ViewPose p = estimateViewPose(observe(cell, oMc[i].inverse(), i == blurred ? 1.2 : 0.2, rng), cell.cam);
+      ASSERT_TRUE(p.ok);
+      EXPECT_GT(p.translationSdMm, 0);
+      cMo.push_back(p.cMo);
+      rMe.push_back(cell.rMo * oMc[i] * cell.eMc.inverse());
+      noise.push_back({p.translationSdMm, p.rotationSdDeg});
+      indices.push_back(static_cast<int>(i) + 1);
+    }
+    HandEyeSettings settings;
+    settings.bootstrap = 0;
+    const HandEyeResult raw = solveHandEye(cMo, rMe, indices, settings);
+    rawFlagsNoisy += raw.residuals[blurred].outlier ? 1 : 0;
+    const HandEyeResult judged = solveHandEye(cMo, rMe, indices, settings, noise);
+    for (const PoseResidual &p : judged.residuals)
+      EXPECT_FALSE(p.outlier) << "seed " << seed << " flags view " << p.index << " of a clean set";
+    rMe[bad] = perturbed(rMe[bad], 5.0, 2.0, rng);
+    const HandEyeResult corrupted = solveHandEye(cMo, rMe, indices, settings, noise);
+    std::vector<int> flagged;
+    for (const CalibrationWarning &w : corrupted.warnings)
+      if (w.name == "outlier_pose")
+        flagged.push_back(w.index);
+    ASSERT_EQ(flagged.size(), 1u) << "seed " << seed;
+    EXPECT_EQ(flagged[0], indices[bad]);
+  }
+  // The case exists: judged by its residual alone, the blurred view is flagged.
+  EXPECT_GE(rawFlagsNoisy, 1);
+}
+
 TEST(HandEye, RotationsAboutParallelAxesAreRefusedAsRankDeficient)
 {
   SyntheticCell cell;
@@ -194,9 +296,10 @@ TEST(ViewPose, AFaceOnBoardIsRefusedAsAmbiguousAndATiltedOneIsNot)
   EXPECT_NEAR(b.rmsPx, 0.3, 0.1); // the noise, less the 6 parameters fitted
 }
 
-// The figures behind HandEyeSettings::outlierRatio (docs/calibration.md#warnings-and-errors), 20 sets of 15 views:
-// build/test/calib/test_calib --gtest_also_run_disabled_tests --gtest_filter='*OutlierRatio*'
-TEST(HandEye, DISABLED_OutlierRatioSeparatesCleanSetsFromACorruptedPose)
+// The figures behind HandEyeSettings::outlierRatio (docs/calibration.md#warnings-and-errors), 20 sets of 15 views,
+// each view's corner noise given: a view is flagged when both its leave-one-out residual and that residual over its
+// own noise exceed the ratio times their medians, so the ratio that decides is the smaller of the two.
+TEST(HandEye, OutlierRatioSeparatesCleanSetsFromACorruptedPose)
 {
   SyntheticCell cell;
   double cleanMax = 0, corruptedMin = 1e9;
@@ -208,28 +311,26 @@ TEST(HandEye, DISABLED_OutlierRatioSeparatesCleanSetsFromACorruptedPose)
     for (int corrupt = 0; corrupt < 2; ++corrupt) {
       if (corrupt)
         s.rMe[7] = perturbed(s.rMe[7], 5.0, 2.0, rng);
-      const HandEyeResult r = solveHandEye(s.cMo, s.rMe, s.indices, settings);
-      std::vector<double> R, T;
-      for (const PoseResidual &p : r.residuals) {
-        R.push_back(p.looRotationDeg);
-        T.push_back(p.looTranslationMm);
-      }
-      auto ratio = [](std::vector<double> v, size_t i) {
-        const double x = v[i];
-        std::sort(v.begin(), v.end());
-        return x / v[v.size() / 2];
-      };
-      for (size_t i = 0; i < R.size(); ++i) {
-        const double worst = std::max(ratio(R, i), ratio(T, i));
+      const HandEyeResult r = solveHandEye(s.cMo, s.rMe, s.indices, settings, s.noise);
+      for (size_t i = 0; i < r.residuals.size(); ++i) {
+        const PoseResidual &p = r.residuals[i];
+        const double rot = std::min(p.looRotationRatio, p.noiseRotationRatio);
+        const double tra = std::min(p.looTranslationRatio, p.noiseTranslationRatio);
         if (corrupt && i == 7)
-          corruptedMin = std::min(corruptedMin, ratio(R, i));
+          corruptedMin = std::min(corruptedMin, std::max(rot, tra));
         else if (!corrupt)
-          cleanMax = std::max(cleanMax, worst);
+          cleanMax = std::max(cleanMax, std::max(rot, tra));
+        if (!corrupt) {
+          EXPECT_FALSE(p.outlier) << "seed " << seed << " view " << p.index;
+        }
+      }
+      if (corrupt) {
+        EXPECT_TRUE(r.residuals[7].outlier) << "seed " << seed;
       }
     }
   }
-  std::cout << "leave-one-out residual / median: clean views at most " << cleanMax
-            << ", the corrupted pose's rotation at least " << corruptedMin << std::endl;
+  std::cout << "leave-one-out residual / median, the smaller of the two ratios: clean views at most " << cleanMax
+            << ", the corrupted pose at least " << corruptedMin << std::endl;
   EXPECT_LT(cleanMax, HandEyeSettings().outlierRatio);
   EXPECT_GT(corruptedMin, HandEyeSettings().outlierRatio);
 }

@@ -10,10 +10,12 @@
 #include <visp3/core/vpImage.h>
 #include <visp3/detection/vpDetectorAprilTag.h>
 
-#include <p2pvs/sim/PrintedBoard.h>
+#include <p2pvs/calib/CalibrationTarget.h>
+#include <p2pvs/calib/TargetDetection.h>
 #include <p2pvs/sim/D435.h>
 #include <p2pvs/sim/Infrared.h>
 #include <p2pvs/sim/OsmesaRenderer.h>
+#include <p2pvs/sim/PrintedBoard.h>
 
 namespace p2pvs
 {
@@ -165,6 +167,20 @@ TEST(InfraredTarget, ChessboardCornersWhereTheTruthProjectsThem)
     EXPECT_EQ(e.n, target.points.size());
     EXPECT_LT(e.rms, 0.25);
     EXPECT_LT(e.max, 0.6);
+    // What `p2pvs calibrate` uses (detectTarget: SB's corners refined by cornerSubPix): the classic detector's
+    // accuracy, SB's robustness.
+    const TargetObservation obs = detectTarget(toVisp(image), chessboardTarget(9, 6, 0.03));
+    ASSERT_TRUE(obs.found) << obs.reason;
+    std::vector<cv::Point2d> used;
+    for (const vpImagePoint &p : obs.pixels)
+      used.emplace_back(p.get_u(), p.get_v());
+    const Errors d = compare(used, truth);
+    std::cout << "chessboard, tilt " << view[1] << " deg, detectTarget (SB + cornerSubPix): rms " << d.rms
+              << " px, max " << d.max << " px, mean (" << d.meanU << ", " << d.meanV << ") px\n";
+    EXPECT_EQ(d.n, target.points.size());
+    EXPECT_LT(d.rms, 0.08);
+    EXPECT_LT(d.max, 0.2);
+    EXPECT_LT(std::hypot(d.meanU, d.meanV), 0.03);
   }
 }
 

@@ -20,6 +20,22 @@ struct HandEyeSettings {
     of all poses' (`docs/calibration.md#warnings-and-errors`).
   */
   double outlierRatio = 5.0;
+  /*!
+    The robot's absolute accuracy as its user knows it (a datasheet, a laser-tracker check): the RMS over the
+    workspace of the distance between the flange pose the controller reports and the true one (mm). 0 with
+    robotAccuracyDeg 0: not given, the uncertainty is the bootstrap's alone.
+  */
+  double robotAccuracyMm = 0;
+  double robotAccuracyDeg = 0; //!< the same for the flange's rotation angle (deg)
+};
+
+/*!
+  A view's cMo noise as its corners explain it (ViewPose::translationSdMm, ViewPose::rotationSdDeg): the outlier rule
+  judges a residual against it as well.
+*/
+struct PoseNoise {
+  double translationMm = 0; //!< \f$ \sqrt{\mathrm{tr}\,\Sigma_{tt}} \f$ of cMo (mm)
+  double rotationDeg = 0;   //!< \f$ \sqrt{\mathrm{tr}\,\Sigma_{\omega\omega}} \f$ of cMo (deg)
 };
 
 //! A named warning about the pose set (`docs/calibration.md#warnings-and-errors`).
@@ -35,12 +51,18 @@ struct CalibrationWarning {
   (vpRotationMatrix::mean, vpTranslationVector::mean).
 */
 struct PoseResidual {
-  int index = 0;               //!< the view's dataset index
-  double rotationDeg = 0;      //!< \f$ \|\theta u(\bar{R}^\top\, ^rR_{o,i})\| \f$ (deg)
-  double translationMm = 0;    //!< \f$ \|^rt_{o,i} - \bar{t}\| \f$ (mm)
-  double looRotationDeg = 0;   //!< the same, with eMc and the mean from the other poses only (deg; NaN: unsolvable)
-  double looTranslationMm = 0; //!< the same, with eMc and the mean from the other poses only (mm; NaN: unsolvable)
-  bool outlier = false;        //!< its leave-one-out residual exceeds HandEyeSettings::outlierRatio times the median
+  int index = 0;                  //!< the view's dataset index
+  double rotationDeg = 0;         //!< \f$ \|\theta u(\bar{R}^\top\, ^rR_{o,i})\| \f$ (deg)
+  double translationMm = 0;       //!< \f$ \|^rt_{o,i} - \bar{t}\| \f$ (mm)
+  double looRotationDeg = 0;      //!< the same, with eMc and the mean from the other poses only (deg; NaN: unsolvable)
+  double looTranslationMm = 0;    //!< the same, with eMc and the mean from the other poses only (mm; NaN: unsolvable)
+  double looRotationRatio = 0;    //!< looRotationDeg over the median of all poses' (NaN: unsolvable)
+  double looTranslationRatio = 0; //!< looTranslationMm over the median of all poses'
+  //! looRotationDeg / PoseNoise::rotationDeg over the median of the same for all poses (NaN: no noise given)
+  double noiseRotationRatio = 0;
+  //! looTranslationMm / PoseNoise::translationMm over the median of the same for all poses (NaN: no noise given)
+  double noiseTranslationRatio = 0;
+  bool outlier = false; //!< an outlier by the rule of `docs/calibration.md#warnings-and-errors`
 };
 
 /*!
@@ -54,6 +76,17 @@ struct HandEyeUncertainty {
   double translation95Mm =
       0; //!< largest semi-axis of the translation's 95% ellipsoid, \f$ \sqrt{7.815\,\lambda_{max}} \f$ (mm)
   double rotation95Deg = 0; //!< largest semi-axis of the rotation's 95% ellipsoid (deg)
+  /*!
+    With the robot's accuracy given (HandEyeSettings::robotAccuracyMm, robotAccuracyDeg): the systematic term
+    \f$ \Sigma_{sys} = J\, \mathrm{diag}(\sigma_p^2 I_3, \sigma_\phi^2 I_3)\, J^\top \f$ of a flange error
+    constant over the poses, \f$ \sigma_p = a_{mm}/\sqrt{3} \f$, \f$ \sigma_\phi = a_{deg}/\sqrt{3} \f$, with
+    \f[ J = \begin{pmatrix} -I & [t]_\times \\ 0 & -R^\top \end{pmatrix} \f] (R, t of eMc); `covariance` is then
+    the bootstrap's plus this. Empty when not given.
+  */
+  vpMatrix systematicCovariance;
+  vpMatrix bootstrapCovariance;        //!< the bootstrap's covariance alone (empty when the accuracy is not given)
+  double bootstrapTranslation95Mm = 0; //!< translation95Mm of the bootstrap's covariance alone (mm)
+  double bootstrapRotation95Deg = 0;   //!< rotation95Deg of the bootstrap's covariance alone (deg)
   /*!
     \f$ \delta^\top \Sigma^{+} \delta \f$ of `other` against `eMc`; it is inside the 95% region below
     \f$ \chi^2_{6,0.95} = 12.59 \f$.
@@ -107,12 +140,20 @@ constexpr double kLowAxisAngleDeg = 30.0;
   \param rMe : the flange in the robot base, one per view.
   \param indices : the views' dataset indices (for the residuals and the warnings).
   \param settings : bootstrap and outlier settings.
+  \param noise : each view's cMo noise (PoseNoise), or empty: the outlier rule then uses the residuals alone.
 
   Throws CalibrationError: "too_few_views" (fewer than kMinViews), "rank_deficient" (the flange rotations are all
   about parallel axes, or none turns by kRankDeficientDeg, or ViSP returns -1).
 */
 HandEyeResult solveHandEye(const std::vector<vpHomogeneousMatrix> &cMo, const std::vector<vpHomogeneousMatrix> &rMe,
-                           const std::vector<int> &indices, const HandEyeSettings &settings = HandEyeSettings());
+                           const std::vector<int> &indices, const HandEyeSettings &settings = HandEyeSettings(),
+                           const std::vector<PoseNoise> &noise = {});
+
+/*!
+  The covariance of eMc's deviation \f$\delta\f$ (HandEyeUncertainty) that a flange error constant over the poses
+  causes, for a robot of the given accuracy (HandEyeUncertainty::systematicCovariance).
+*/
+vpMatrix systematicFlangeCovariance(const vpHomogeneousMatrix &eMc, double accuracyMm, double accuracyDeg);
 
 //! The deviation \f$\delta\f$ of `other` from `eMc` (m, rad), as HandEyeUncertainty defines it.
 vpColVector handEyeDeviation(const vpHomogeneousMatrix &eMc, const vpHomogeneousMatrix &other);

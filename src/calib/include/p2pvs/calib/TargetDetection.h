@@ -29,9 +29,12 @@ struct TargetObservation {
 /*!
   Finds the target in a grey image.
 
-  - Chessboard: cv::findChessboardCornersSB (exhaustive, accuracy flags; its corners are sub-pixel already). OpenCV
-    may number the corners from either end of the board; the colour of the square diagonally next to corner 0 (which
-    CalibrationTarget::originSquareBlack gives) decides, and the order is reversed when it does not match. That
+  - Chessboard: cv::findChessboardCornersSB (exhaustive flag), its corners refined by cv::cornerSubPix in a window
+    of 40% of the corner spacing (at most 11 x 11 px): on the simulator's infrared images SB's own corners are
+    0.02-0.2 px RMS off the truth with per-view biases up to 0.09 px, the refined ones are those of the classic
+    detector refined alike (to 1e-3 px), 0.03-0.05 px RMS off (docs/calibration.md).
+    OpenCV may number the corners from either end of the board; the colour of the square diagonally next to corner 0
+  (which CalibrationTarget::originSquareBlack gives) decides, and the order is reversed when it does not match. That
     works when cols + rows is odd; otherwise the board looks the same turned by 180° and the order is OpenCV's.
   - AprilTag board: vpDetectorAprilTag on the whole image; the four corners of every detected tag of the board go
     into the observation (tags of other ids are ignored). The AprilTag library puts pixel centres at half-integers;
