@@ -123,5 +123,92 @@ def main(out):
                ' '.join(g['flagged'])))
 
 
+def kuka(v):
+    """[x, y, z, a, b, c] (m, deg; R = Rz(a) Ry(b) Rx(c)) as (R, t)."""
+    a, b, c = (math.radians(x) for x in v[3:])
+    ca, sa, cb, sb, cc, sc = math.cos(a), math.sin(a), math.cos(b), math.sin(b), math.cos(c), math.sin(c)
+    R = [[ca * cb, ca * sb * sc - sa * cc, ca * sb * cc + sa * sc],
+         [sa * cb, sa * sb * sc + ca * cc, sa * sb * cc - ca * sc],
+         [-sb, cb * sc, cb * cc]]
+    return R, list(v[:3])
+
+
+def compose(A, B):
+    (Ra, ta), (Rb, tb) = A, B
+    R = [[sum(Ra[i][k] * Rb[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+    return R, [sum(Ra[i][k] * tb[k] for k in range(3)) + ta[i] for i in range(3)]
+
+
+def inverse(A):
+    R, t = A
+    Rt = [[R[j][i] for j in range(3)] for i in range(3)]
+    return Rt, [-sum(Rt[i][k] * t[k] for k in range(3)) for i in range(3)]
+
+
+def cholesky(S):
+    n = len(S)
+    L = [[0.0] * n for _ in range(n)]
+    for i in range(n):
+        for j in range(i + 1):
+            v = S[i][j] - sum(L[i][k] * L[j][k] for k in range(j))
+            L[i][j] = math.sqrt(max(v, 0.0)) if i == j else (v / L[j][j] if L[j][j] > 0 else 0.0)
+    return L
+
+
+def alignment(calib, data, stand_off, samples=20000):
+    """The tool's final true alignment that the calibration's reported uncertainty admits: the truth drawn as
+    eMc (+) delta, delta ~ N(0, covariance); the servo then leaves the tool at tMh = true_cMt^-1 cMt tMh* with
+    tMh* = (0, 0, stand_off); lateral |(dx, dy)| and axis tilt. Prints the 95th percentiles and the largest over the
+    6-D 95% ellipsoid's surface, beside the true mount's own cost (data/truth.yaml's eMc_true)."""
+    import random
+    j = json.load(open(os.path.join(calib, 'calibration.json')))
+    eMc = kuka(j['eMc']['kuka'])
+    eMt = kuka(j['tool_eMt'])
+    S = j['uncertainty']['covariance']
+    goal = ([[1, 0, 0], [0, 1, 0], [0, 0, 1]], [0.0, 0.0, stand_off])
+
+    def cost(true_eMc):
+        # tMh = true_cMt^-1 cMt tMh* = eMt^-1 true_eMc eMc^-1 eMt tMh*
+        T = compose(compose(compose(compose(inverse(eMt), true_eMc), inverse(eMc)), eMt), goal)
+        R, t = T
+        lateral = 1e3 * math.hypot(t[0], t[1])
+        axis = math.degrees(math.acos(max(-1.0, min(1.0, R[2][2]))))
+        return lateral, axis
+
+    def perturbed(d):
+        R, t = eMc
+        Rd = rotation(d[3:])
+        return [[sum(R[i][k] * Rd[k][j] for k in range(3)) for j in range(3)] for i in range(3)], \
+            [t[i] + d[i] for i in range(3)]
+
+    L = cholesky(S)
+    rng = random.Random(1)
+    lat, ax, lat_max, ax_max = [], [], 0.0, 0.0
+    for _ in range(samples):
+        z = [rng.gauss(0, 1) for _ in range(6)]
+        d = [sum(L[i][k] * z[k] for k in range(6)) for i in range(6)]
+        a, b = cost(perturbed(d))
+        lat.append(a)
+        ax.append(b)
+        n = math.sqrt(sum(x * x for x in z))
+        a, b = cost(perturbed([math.sqrt(12.59) * x / n for x in d]))
+        lat_max, ax_max = max(lat_max, a), max(ax_max, b)
+    truth = yaml.safe_load(open(os.path.join(data, 'truth.yaml')))['eMc_true']
+    tl, ta = cost(kuka(truth))
+    pe, pt = j['eMc']['kuka'], truth
+    Re, Rt = kuka(pe)[0], kuka(pt)[0]
+    dt = [pt[i] - pe[i] for i in range(3)]
+    dr = thetau(mat_t_mul(Re, Rt))
+    print('reported uncertainty (%s): the final true lateral error, 95th percentile %.3f mm (largest on the 95%% '
+          'region %.3f mm); axis %.4f deg (%.4f deg)' % (j['uncertainty']['method'], percentile(lat, 0.95), lat_max,
+                                                         percentile(ax, 0.95), ax_max))
+    print('the true mount: lateral %.3f mm, axis %.4f deg; delta^T S^-1 delta = %.2f (inside the 95%% region below '
+          '12.59)' % (tl, ta, pinv_quadratic(S, dt + dr)))
+
+
 if __name__ == '__main__':
-    main(sys.argv[1] if len(sys.argv) > 1 else 'sweep')
+    if len(sys.argv) > 1 and sys.argv[1] == '--alignment':
+        # --alignment CALIB_DIR DATA_DIR [STAND_OFF_M]: a calibration with --tool, its dataset (truth.yaml).
+        alignment(sys.argv[2], sys.argv[3], float(sys.argv[4]) if len(sys.argv) > 4 else 0.6)
+    else:
+        main(sys.argv[1] if len(sys.argv) > 1 else 'sweep')

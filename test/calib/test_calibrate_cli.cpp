@@ -92,10 +92,10 @@ TEST_F(CalibrateCli, WritesTheMountItsChecksAndTheServosCameraToTool)
   vpPoseVector p;
   ASSERT_TRUE(vpPoseVector::loadYAML((out / "eMc.yaml").string(), p));
   const vpHomogeneousMatrix eMc(p);
-  // 10 drawn views, each cMo good to 0.15° (test_drawn.cpp): measured 1.1 mm and 0.05° off, inside the reported
-  // 95% region (1.6 mm, 0.15°); the bounds are 2 mm and 0.2°.
-  EXPECT_LT(translationErrorMm(eMc, cell.eMc), 2.0);
-  EXPECT_LT(rotationErrorDeg(eMc, cell.eMc), 0.2);
+  // 10 drawn views, each cMo good to 0.11° (test_drawn.cpp): measured 0.30 mm and 0.022° off, inside the reported
+  // 95% region (0.44 mm, 0.046°); the bounds are 1 mm and 0.1°.
+  EXPECT_LT(translationErrorMm(eMc, cell.eMc), 1.0);
+  EXPECT_LT(rotationErrorDeg(eMc, cell.eMc), 0.1);
   vpHomogeneousMatrix fromTxt;
   std::ifstream txt(out / "eMc.txt");
   fromTxt.load(txt);
@@ -104,7 +104,7 @@ TEST_F(CalibrateCli, WritesTheMountItsChecksAndTheServosCameraToTool)
   const vpHomogeneousMatrix eMt(vpTranslationVector(0, 0, 0.25), vpRotationMatrix(vpRzyxVector(M_PI / 2, 0, 0)));
   const vpHomogeneousMatrix cMt = cMtOf(out / "cMt.yaml");
   const vpHomogeneousMatrix cMtTrue = cell.eMc.inverse() * eMt;
-  EXPECT_LT(translationErrorMm(cMt, cMtTrue), 2.5); // the mount's error, moved to the tool
+  EXPECT_LT(translationErrorMm(cMt, cMtTrue), 1.2); // the mount's error, moved to the tool
   EXPECT_LT(rotationErrorDeg(cMt, cMtTrue), 0.2);
   // The line is the mount's inverse times the tool, to the digits it is printed with.
   EXPECT_LT(translationErrorMm(cMt, eMc.inverse() * eMt), 0.01);
