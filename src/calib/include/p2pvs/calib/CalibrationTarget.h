@@ -10,7 +10,7 @@ namespace p2pvs
 
 //! What is printed on the calibration target.
 enum class TargetKind {
-  Chessboard,   //!< a chessboard, found by cv::findChessboardCornersSB
+  Chessboard,   //!< a chessboard, found by cv::findChessboardCornersSB, its corners refined by cv::cornerSubPix
   AprilTagBoard //!< one or more AprilTags (vpDetectorAprilTag), all their corners in one vpPose
 };
 
