@@ -71,7 +71,7 @@ def percentile(v, q):
     return v[f] + (v[min(f + 1, len(v) - 1)] - v[f]) * (k - f)
 
 
-def main(out):
+def main(out, accuracy_scale=None):
     groups = {}
     for run in sorted(glob.glob(os.path.join(out, '*_*_*'))):
         est, true = os.path.join(run, 'calib', 'eMc.yaml'), os.path.join(run, 'data', 'eMc_true.yaml')
@@ -97,6 +97,12 @@ def main(out):
         if os.path.exists(js):
             j = json.load(open(js))
             S = j.get('uncertainty', {}).get('covariance')
+            ra = j.get('uncertainty', {}).get('robot_accuracy')
+            if S and ra and accuracy_scale is not None:
+                # The region had the robot's accuracy been stated K times what it was: the systematic term scales
+                # with its square.
+                B, Y = ra['bootstrap_covariance'], ra['systematic_covariance']
+                S = [[B[a][b] + accuracy_scale ** 2 * Y[a][b] for b in range(6)] for a in range(6)]
             if S:
                 g['with_region'] += 1
                 g['inside'] += pinv_quadratic(S, dt + dr) < 12.59
@@ -121,6 +127,39 @@ def main(out):
                g['with_boot'], percentile(g['fmm'], 0.5), max(g['fmm'] or [0]), rms(g['fmm']),
                percentile(g['fdeg'], 0.5), max(g['fdeg'] or [0]), rms(g['fdeg']), len(g['flagged']), g['views'],
                ' '.join(g['flagged'])))
+
+
+def seeds_csv(out, path):
+    """One row per run: the error, the reported 95% semi-axes, delta^T S^+ delta of the truth against the reported
+    covariance and the bootstrap's alone, the largest plain leave-one-out ratio of a view and the largest ratio the
+    outlier rule decides by (the smaller of the plain and the noise-normalised one), and the views flagged."""
+    rows = []
+    for run in glob.glob(os.path.join(out, '*_*_*')):
+        key, seed = os.path.basename(run).rsplit('_', 1)
+        est, true = os.path.join(run, 'calib', 'eMc.yaml'), os.path.join(run, 'data', 'eMc_true.yaml')
+        if not (os.path.exists(est) and os.path.exists(true)):
+            continue
+        pe, pt = pose_vector(est), pose_vector(true)
+        dt = [pt[i] - pe[i] for i in range(3)]
+        dr = thetau(mat_t_mul(rotation(pe[3:]), rotation(pt[3:])))
+        j = json.load(open(os.path.join(run, 'calib', 'calibration.json')))
+        u = j['uncertainty']
+        B = u.get('robot_accuracy', {}).get('bootstrap_covariance') or u['covariance']
+        per = j['residuals']['per_pose']
+        nz = lambda x: x if x is not None else 0.0
+        rule = max(max(min(nz(p['loo_rotation_ratio']), nz(p['noise_rotation_ratio'])),
+                       min(nz(p['loo_translation_ratio']), nz(p['noise_translation_ratio']))) for p in per)
+        plain = max(max(nz(p['loo_rotation_ratio']), nz(p['loo_translation_ratio'])) for p in per)
+        rows.append((key, int(seed), 1e3 * math.sqrt(sum(x * x for x in dt)),
+                     math.degrees(math.sqrt(sum(x * x for x in dr))), u['translation_95_mm'], u['rotation_95_deg'],
+                     pinv_quadratic(u['covariance'], dt + dr), pinv_quadratic(B, dt + dr), plain, rule,
+                     sum(1 for p in per if p['outlier'])))
+    rows.sort()
+    with open(path, 'w') as f:
+        f.write('target_robot,seed,error_mm,error_deg,region95_mm,region95_deg,m2_reported,m2_bootstrap_alone,'
+                'max_loo_ratio,max_rule_ratio,flagged\n')
+        for r in rows:
+            f.write('%s,%d,%.4f,%.5f,%.4f,%.5f,%.3f,%.3f,%.3f,%.3f,%d\n' % r)
 
 
 def kuka(v):
@@ -211,4 +250,15 @@ if __name__ == '__main__':
         # --alignment CALIB_DIR DATA_DIR [STAND_OFF_M]: a calibration with --tool, its dataset (truth.yaml).
         alignment(sys.argv[2], sys.argv[3], float(sys.argv[4]) if len(sys.argv) > 4 else 0.6)
     else:
-        main(sys.argv[1] if len(sys.argv) > 1 else 'sweep')
+        # SWEEP [--accuracy-scale K]: K scales the stated robot accuracy of the runs that have one.
+        args = sys.argv[1:]
+        scale = None
+        if '--accuracy-scale' in args:
+            k = args.index('--accuracy-scale')
+            scale = float(args[k + 1])
+            del args[k:k + 2]
+        if '--csv' in args:  # SWEEP --csv FILE: the runs one by one (docs/calibration/sweep_seeds.csv)
+            k = args.index('--csv')
+            seeds_csv(args[0], args[k + 1])
+        else:
+            main(args[0] if args else 'sweep', scale)
