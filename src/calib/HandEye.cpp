@@ -352,9 +352,11 @@ HandEyeResult solveHandEye(const std::vector<vpHomogeneousMatrix> &cMo, const st
   }
   std::set<size_t> flagged;
   auto judge = [&](const std::vector<double> &loo, const std::vector<double> &z, double floor) {
+    // Without a view's noise (none given, or not usable) its residual alone decides.
+    const bool withNoise = std::isfinite(median(z));
     const std::vector<size_t> byNoise = outliers(z, settings.outlierRatio, 0.0);
     for (size_t i : outliers(loo, settings.outlierRatio, floor))
-      if (noise.empty() || std::find(byNoise.begin(), byNoise.end(), i) != byNoise.end())
+      if (!withNoise || !std::isfinite(z[i]) || std::find(byNoise.begin(), byNoise.end(), i) != byNoise.end())
         flagged.insert(i);
   };
   judge(looR, zR, 1e-4);

@@ -45,7 +45,8 @@ void poseNoise(const TargetObservation &obs, const vpCameraParameters &cam, View
   const size_t n = obs.pixels.size();
   if (n < 4)
     return;
-  const double sigma = out.rmsPx * std::sqrt(static_cast<double>(n) / (2.0 * n - 6.0));
+  // The floor keeps an exact (synthetic) fit from claiming no noise at all.
+  const double sigma = std::max(out.rmsPx, kReprojectionFloorPx) * std::sqrt(static_cast<double>(n) / (2.0 * n - 6.0));
   const vpRotationMatrix R = out.cMo.getRotationMatrix();
   const vpTranslationVector t = out.cMo.getTranslationVector();
   vpMatrix JtJ(6, 6, 0.0);

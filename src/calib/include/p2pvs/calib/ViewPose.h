@@ -36,10 +36,10 @@ struct ViewPose {
   unsigned int points = 0;   //!< the number of corners used
   /*!
     The standard deviation of cMo that the corners' own noise explains: with
-    \f$ \sigma = e \sqrt{n / (2n - 6)} \f$ px per coordinate (the 2n coordinates' residuals less the pose's 6) and J the
-    Jacobian of the n corners' pixels with respect to \f$ (\delta t, \delta\omega) \f$ (cMo's translation and a rotation
-    \f$ \exp(\delta\omega)\,R \f$ in the camera frame), \f$ \Sigma = \sigma^2 (J^\top J)^{-1} \f$; this is \f$
-    \sqrt{\mathrm{tr}\,\Sigma_{tt}} \f$ (mm; 0 when not computed).
+    \f$ \sigma = \max(e, 0.02) \sqrt{n / (2n - 6)} \f$ px per coordinate (the 2n coordinates' residuals less the pose's
+    6) and J the Jacobian of the n corners' pixels with respect to \f$ (\delta t, \delta\omega) \f$ (cMo's translation
+    and a rotation \f$ \exp(\delta\omega)\,R \f$ in the camera frame), \f$ \Sigma = \sigma^2 (J^\top J)^{-1} \f$; this
+    is \f$ \sqrt{\mathrm{tr}\,\Sigma_{tt}} \f$ (mm; 0 when not computed).
   */
   double translationSdMm = 0;
   double rotationSdDeg = 0; //!< \f$ \sqrt{\mathrm{tr}\,\Sigma_{\omega\omega}} \f$ of the same (deg)
