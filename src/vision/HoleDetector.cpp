@@ -26,7 +26,9 @@ struct HoleDetector::Impl {
   HoleDetectorParams params;
   Cloud cloud; // kept between frames: the depth path reuses its storage
   std::vector<PixelClass> labels;
+  std::vector<std::uint32_t> scratch; // the wall dropouts' closing
   std::vector<RimPoint> rim;
+  std::vector<RimPoint> edgeRim; // the rim's points on their pixel edges only (a blind bore's shallow bottom)
 
   HoleDetection run(const Cloud &in, const CameraIntrinsics &K, const HoleDetectorParams &active);
   //! The window first when there is one, then the full frame if the window held no hole. cloudOf(window, Kw)
@@ -212,6 +214,7 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
     return failed(HoleDetectionFailure::NoPlane, why);
 
   classifyPixels(in, *plane, active, labels);
+  const DropoutClosing dropouts = closeWallDropouts(in, labels, scratch);
   extractRimPoints(in, labels, K, *plane, active, rim);
   // At the wall's far depth: the cluster tolerance and the smallest rim then hold for the farthest hole in view.
   const double footprint = pixelFootprint(plane->zFar, *plane, K);
@@ -225,6 +228,7 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
   struct Opening {
     RimCircle circle;
     const std::vector<int> *rim;
+    const std::vector<RimPoint> *points; //!< rim or edgeRim
   };
   std::vector<Opening> holes;
   std::string bestWhy = "no rim of a hole's size";
@@ -235,10 +239,49 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
   // diameter is one of the gates: every opening is fitted free first.
   const bool priorFirst =
       !active.fitBoreAxis && active.diameterSigma > 0 && !(active.chamferWidth > 0) && !active.priors;
+  // The gates' view of a free circle: its centre with the detector's own covariance, its diameter.
+  const auto gateOf = [&](const RimCircle &c) {
+    GateCandidate g;
+    g.centre = c.centre;
+    g.covariance = detectionCovariance(*plane, c, AxisSource::WallNormal, nullptr, MouthSource::Rim,
+                                       active.boreMaxTiltDeg * M_PI / 180.0)
+                       .topLeftCorner<3, 3>();
+    g.diameter = 2 * c.radius;
+    g.diameterSigma = 2 * std::sqrt(c.radiusVariance);
+    return g;
+  };
+  const auto fitsAnyGate = [&](const RimCircle &c) {
+    const GateCandidate g = gateOf(c);
+    for (const HolePrior &h : active.priors->holes)
+      if (fitsGate(g, h, *active.priors, active.noise.quantisation / std::sqrt(12.0)))
+        return true;
+    return false;
+  };
+  bool edgeRimMade = false;
   for (const auto &cluster : clusters) {
     RimFit fit = fitRimCircle(rim, cluster, *plane, K, active, priorFirst);
     if (priorFirst && !fit.circle)
       fit = fitRimCircle(rim, cluster, *plane, K, active);
+    const std::vector<RimPoint> *points = &rim;
+    // With priors, a rim that fits no declared hole is fitted again on its pixel edges alone: a blind bore's bottom
+    // close behind the mouth passes for its side (within the bore-side depth gate, RimExtraction.cpp), and its
+    // points, projected on the wall, pull the circle inwards (docs/detector.md#a-shallow-blind-bore).
+    if (active.priors && (!fit.circle || !fitsAnyGate(*fit.circle))) {
+      if (!edgeRimMade) {
+        edgeRim = rim;
+        for (RimPoint &q : edgeRim) {
+          q.p = q.onEdge;
+          q.fromDepth = false;
+          q.depth = 0;
+        }
+        edgeRimMade = true;
+      }
+      RimFit edge = fitRimCircle(edgeRim, cluster, *plane, K, active);
+      if (edge.circle && fitsAnyGate(*edge.circle)) {
+        fit = std::move(edge);
+        points = &edgeRim;
+      }
+    }
     if (!fit.circle) {
       if (!bestFailed || fit.failed > *bestFailed) { // the most hole-like rim explains the failure best
         bestFailed = fit.failed;
@@ -252,30 +295,24 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
     for (Opening &h : holes)
       if ((h.circle.centre - c->centre).norm() < h.circle.radius) {
         if (c->inliers > h.circle.inliers)
-          h = {*c, &cluster};
+          h = {*c, &cluster, points};
         merged = true;
       }
     if (!merged)
-      holes.push_back({*c, &cluster});
+      holes.push_back({*c, &cluster, points});
   }
-  if (holes.empty())
-    return failed(HoleDetectionFailure::NoHoleSizedOpening,
-                  std::to_string(clusters.size()) + " rim clusters; the most hole-like: " + bestWhy);
+  if (holes.empty()) {
+    return failed(HoleDetectionFailure::NoHoleSizedOpening, std::to_string(clusters.size()) + " rim clusters" +
+                                                                (dropouts.closed ? " (wall dropouts closed)" : "") +
+                                                                "; the most hole-like: " + bestWhy);
+  }
 
   std::size_t best = 0;
   std::vector<HoleOpening> openings;
   if (active.priors) {
     std::vector<GateCandidate> gated;
-    for (const Opening &h : holes) {
-      GateCandidate g;
-      g.centre = h.circle.centre;
-      g.covariance = detectionCovariance(*plane, h.circle, AxisSource::WallNormal, nullptr, MouthSource::Rim,
-                                         active.boreMaxTiltDeg * M_PI / 180.0)
-                         .topLeftCorner<3, 3>();
-      g.diameter = 2 * h.circle.radius;
-      g.diameterSigma = 2 * std::sqrt(h.circle.radiusVariance);
-      gated.push_back(g);
-    }
+    for (const Opening &h : holes)
+      gated.push_back(gateOf(h.circle));
     // Nothing is known of a position to better than the depth's step.
     TargetChoice choice = chooseTarget(gated, *active.priors, active.noise.quantisation / std::sqrt(12.0));
     for (HoleOpening &o : choice.openings)
@@ -331,7 +368,7 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
         // tilt's tangent (RimExtraction.h). Put back along the bore's axis they lie on the mouth; the cylinder's
         // axis meets the wall at the mouth's centre too, less precisely (HoleDetectorParams::tiltedMouth).
         if (active.tiltedMouth == TiltedMouth::RimAcrossBore)
-          across = mouthAcrossBore(rim, *holes[best].rim, *plane, bore->axis, mouth, K, active);
+          across = mouthAcrossBore(*holes[best].points, *holes[best].rim, *plane, bore->axis, mouth, K, active);
         if (across) {
           centre = across->centre;
           mouthSource = MouthSource::RimAcrossBore;
@@ -351,7 +388,7 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
   }
   // The wall's normal is the axis: the mouth is a circle of the hole's known diameter (diameterSigma).
   if (source == AxisSource::WallNormal && active.diameterSigma > 0 && !priorFirst) {
-    const RimFit refit = fitRimCircle(rim, *holes[best].rim, *plane, K, edgeParams, true);
+    const RimFit refit = fitRimCircle(*holes[best].points, *holes[best].rim, *plane, K, edgeParams, true);
     if (refit.circle) {
       mouth = *refit.circle;
       centre = mouth.centre;

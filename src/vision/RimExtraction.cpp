@@ -46,6 +46,88 @@ void classifyPixels(const Cloud &cloud, const WallPlane &plane, const HoleDetect
   }
 }
 
+namespace
+{
+//! The integral image of a width x height mask (one row and column of zeros first): sum(x0..x1, y0..y1) in O(1).
+void integrate(int width, int height, const std::vector<PixelClass> &labels, bool closed, const std::uint32_t *mask,
+               std::vector<std::uint32_t> &out)
+{
+  const std::size_t stride = static_cast<std::size_t>(width) + 1;
+  out.assign(stride * (static_cast<std::size_t>(height) + 1), 0);
+  for (int v = 0; v < height; ++v) {
+    std::uint32_t run = 0;
+    for (int u = 0; u < width; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * width + u;
+      run += closed ? mask[i] : static_cast<std::uint32_t>(labels[i] == PixelClass::Wall);
+      out[(v + 1) * stride + u + 1] = out[v * stride + u + 1] + run;
+    }
+  }
+}
+
+//! The sum of the integral image over the square of half-size r round (u, v), clipped to the image.
+std::uint32_t boxSum(const std::vector<std::uint32_t> &sum, int width, int height, int u, int v, int r)
+{
+  const std::size_t stride = static_cast<std::size_t>(width) + 1;
+  const int u0 = std::max(0, u - r), u1 = std::min(width, u + r + 1), v0 = std::max(0, v - r),
+            v1 = std::min(height, v + r + 1);
+  return sum[v1 * stride + u1] - sum[v0 * stride + u1] - sum[v1 * stride + u0] + sum[v0 * stride + u0];
+}
+} // namespace
+
+DropoutClosing closeWallDropouts(const Cloud &cloud, std::vector<PixelClass> &labels,
+                                 std::vector<std::uint32_t> &scratch, double trigger, int radius)
+{
+  DropoutClosing out;
+  const int width = static_cast<int>(cloud.width), height = static_cast<int>(cloud.height);
+  if (width < 3 || height < 3 || labels.size() != static_cast<std::size_t>(width) * height ||
+      cloud.size() != labels.size())
+    return out;
+  // Lone dropouts: a pixel without depth whose four neighbours are wall. A rim, a band or a shadow makes none; a
+  // wall losing a share p of its pixels at random, with a share w read on the wall, some p w^3 of its wall pixels.
+  std::size_t wall = 0, lone = 0;
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * width + u;
+      if (labels[i] == PixelClass::Wall) {
+        ++wall;
+        continue;
+      }
+      if (u == 0 || v == 0 || u + 1 == width || v + 1 == height || std::isfinite(cloud[i].z))
+        continue;
+      lone += labels[i - 1] == PixelClass::Wall && labels[i + 1] == PixelClass::Wall &&
+              labels[i - width] == PixelClass::Wall && labels[i + width] == PixelClass::Wall;
+    }
+  if (wall == 0)
+    return out;
+  out.loneDropoutShare = static_cast<double>(lone) / static_cast<double>(wall);
+  const int r = radius;
+  if (!(trigger > 0) || !(out.loneDropoutShare > trigger) || r < 1)
+    return out;
+  out.closed = true;
+  // Dilation: a pixel with a wall pixel in its square. Erosion: a pixel whose square is all dilated, the image's
+  // outside counted as dilated so that the frame's border does not eat the wall.
+  scratch.resize(labels.size());
+  std::vector<std::uint32_t> sum;
+  integrate(width, height, labels, false, nullptr, sum);
+  std::uint32_t *dilated = scratch.data();
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u)
+      dilated[static_cast<std::size_t>(v) * width + u] = boxSum(sum, width, height, u, v, r) > 0;
+  integrate(width, height, labels, true, dilated, sum);
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u) {
+      PixelClass &l = labels[static_cast<std::size_t>(v) * width + u];
+      if (l != PixelClass::Opening)
+        continue;
+      const int u0 = std::max(0, u - r), u1 = std::min(width, u + r + 1), v0 = std::max(0, v - r),
+                v1 = std::min(height, v + r + 1);
+      const auto inside = static_cast<std::uint32_t>((u1 - u0) * (v1 - v0));
+      if (boxSum(sum, width, height, u, v, r) == inside)
+        l = PixelClass::Wall;
+    }
+  return out;
+}
+
 void extractRimPoints(const Cloud &cloud, const std::vector<PixelClass> &labels, const CameraIntrinsics &K,
                       const WallPlane &plane, const HoleDetectorParams &params, std::vector<RimPoint> &rim)
 {

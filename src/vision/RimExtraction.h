@@ -29,6 +29,38 @@ void classifyPixels(const Cloud &cloud, const WallPlane &plane, const HoleDetect
                     std::vector<PixelClass> &labels);
 
 /*!
+  Dropouts on the wall (docs/detector.md#dropouts-on-the-wall). A finish that loses depth on a share of the wall's
+  pixels at random (bead-blasted and machined metal, docs/d435.md#materials) makes each lost pixel, and each one read
+  too deep, an opening of one pixel with a rim of its own. How peppered the wall is shows in its lone dropouts, pixels
+  without depth whose four neighbours are wall: a rim, the image's no-depth bands or a shadow make none, and a wall
+  losing a share p of its pixels at random while a share w of them reads on it has p w^3 of them per wall pixel (the
+  machined preset at its glare lobe, p = 0.6 and w = 0.25: 0.9%; the bead-blasted one at 30 deg, p = 0.02: 1.9%).
+  Above kDropoutTrigger of them per wall pixel the wall's pixels are closed (dilated, then eroded) by a square of
+  half-size kDropoutClosingPixels, and every opening pixel the closing covers becomes a wall pixel: a pixel is in the
+  closing when every pixel of the square round it has a wall pixel within the square round that one. The closing
+  is the same in every direction, so a hole's rim moves alike all round it and its centre stays; an opening
+  narrower than the square is closed.
+*/
+constexpr double kDropoutTrigger = 0.001;
+/*!
+  The closing's half-size r (px): a (2r+1)^2 square must hold one measured wall pixel wherever the wall is; with a
+  share w of the wall measured a gap survives with probability (1 - w)^((2r+1)^2), 7.5e-7 at r = 3 and w = 25%.
+*/
+constexpr int kDropoutClosingPixels = 3;
+
+//! What closeWallDropouts found and did.
+struct DropoutClosing {
+  double loneDropoutShare = 0; //!< lone dropouts per wall pixel
+  bool closed = false;         //!< the share passed the trigger and the closing was applied
+};
+
+//! The labels of the organized cloud with its wall dropouts closed when their share passes trigger (0: never);
+//! scratch is reused storage.
+DropoutClosing closeWallDropouts(const Cloud &cloud, std::vector<PixelClass> &labels,
+                                 std::vector<std::uint32_t> &scratch, double trigger = kDropoutTrigger,
+                                 int radius = kDropoutClosingPixels);
+
+/*!
   A rim point sits on the edge between a wall pixel and a 4-neighbour opening pixel. Where the opening pixel has
   no depth or lies far behind the wall (the wall occludes the bore), the point is placed where the ray through the
   middle of that pixel edge meets the wall plane, not at the measured depth: the plane is known from thousands of
