@@ -6,6 +6,7 @@
 #   scripts/break_maps.sh [OUT (default out/breakmaps)] [THREADS (default 1)]
 #   TRIALS=N      trials per cell (default: the config's 20)
 #   ANGLES="[0, 40, 10]"   the view_angle axis (default: the config's [0, 45, 5])
+#   MATERIALS="matte"      the finishes to map (default: matte bead_blasted machined)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:-out/breakmaps}
@@ -13,7 +14,7 @@ THREADS=${2:-1}
 P2PVS=${P2PVS:-build/src/app/p2pvs}
 mkdir -p "$OUT"
 maps=()
-for material in matte bead_blasted machined; do
+for material in ${MATERIALS:-matte bead_blasted machined}; do
   for chamfer in 0 0.001; do
     name=${material}_chamfer${chamfer}
     cfg="$OUT/$name.yaml"

@@ -32,25 +32,36 @@ public:
     out.width = W;
     out.height = H;
     out.mm.assign(ideal.depth.size(), 0);
-    std::vector<float> smeared;
-    const std::vector<float> *depth = &ideal.depth;
-    if (m_s.edgeSmearing) {
-      smear(ideal.depth, smeared, W, H, m_s.smearRadius, static_cast<float>(m_s.smearJump));
-      depth = &smeared;
-    }
+    // The stereo shadow and the left band first, from the ideal depth: 1 shadowed, 2 in the band.
     const double fxB = m_camera.intrinsics.get_px() * m_s.baseline;
-    const double noiseGain = m_s.noise ? m_s.subpixel / fxB : 0.0;
+    std::vector<std::uint8_t> unmatched(ideal.depth.size(), 0);
     for (unsigned int v = 0; v < H; ++v) {
       double minRight = std::numeric_limits<double>::infinity();
       for (int u = static_cast<int>(W) - 1; u >= 0; --u) {
         const size_t i = static_cast<size_t>(v) * W + u;
-        const double z = (*depth)[i], idealZ = ideal.depth[i];
+        const double idealZ = ideal.depth[i];
         if (idealZ <= 0)
           continue;
         const double uRight = u - fxB / idealZ;
         const bool shadowed = uRight >= minRight;
         minRight = std::min(minRight, uRight);
-        if (z <= 0 || (m_s.leftBand && uRight < -0.5) || (m_s.stereoShadow && shadowed))
+        unmatched[i] =
+            static_cast<std::uint8_t>((m_s.stereoShadow && shadowed ? 1 : 0) | (m_s.leftBand && uRight < -0.5 ? 2 : 0));
+      }
+    }
+    // Smearing fattens the foreground into the shadow too; a pixel without a match of its own fattens nothing.
+    std::vector<float> smeared;
+    const std::vector<float> *depth = &ideal.depth;
+    if (m_s.edgeSmearing) {
+      smear(ideal.depth, unmatched, smeared, W, H, m_s.smearRadius, static_cast<float>(m_s.smearJump));
+      depth = &smeared;
+    }
+    const double noiseGain = m_s.noise ? m_s.subpixel / fxB : 0.0;
+    for (unsigned int v = 0; v < H; ++v)
+      for (unsigned int u = 0; u < W; ++u) {
+        const size_t i = static_cast<size_t>(v) * W + u;
+        const double z = (*depth)[i], idealZ = ideal.depth[i];
+        if (idealZ <= 0 || z <= 0 || (!m_s.edgeSmearing && unmatched[i] != 0))
           continue;
         double measured = z;
         if (m_s.noise)
@@ -59,7 +70,6 @@ public:
           continue;
         out.mm[i] = static_cast<std::uint16_t>(measured * 1000.0 + 0.5);
       }
-    }
     return out;
   }
 
@@ -94,25 +104,30 @@ private:
     return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
   }
 
-  static void smear(const std::vector<float> &in, std::vector<float> &out, unsigned int W, unsigned int H, int radius,
-                    float jump)
+  static void smear(const std::vector<float> &in, const std::vector<std::uint8_t> &unmatched, std::vector<float> &out,
+                    unsigned int W, unsigned int H, int radius, float jump)
   {
     out = in;
     for (unsigned int v = 0; v < H; ++v)
       for (unsigned int u = 0; u < W; ++u) {
-        const float z = in[static_cast<size_t>(v) * W + u];
+        const size_t i = static_cast<size_t>(v) * W + u;
+        const float z = in[i];
         float nearest = std::numeric_limits<float>::infinity();
         for (int dv = -radius; dv <= radius; ++dv)
           for (int du = -radius; du <= radius; ++du) {
             const int uu = static_cast<int>(u) + du, vv = static_cast<int>(v) + dv;
             if (uu < 0 || vv < 0 || uu >= static_cast<int>(W) || vv >= static_cast<int>(H))
               continue;
-            const float zn = in[static_cast<size_t>(vv) * W + uu];
-            if (zn > 0)
-              nearest = std::min(nearest, zn);
+            const size_t j = static_cast<size_t>(vv) * W + uu;
+            if (in[j] > 0 && unmatched[j] == 0)
+              nearest = std::min(nearest, in[j]);
           }
-        if (std::isfinite(nearest) && (z == 0 || nearest < z - jump))
-          out[static_cast<size_t>(v) * W + u] = nearest;
+        if (unmatched[i] & 2)
+          out[i] = 0;
+        else if (unmatched[i] & 1)
+          out[i] = std::isfinite(nearest) && nearest < z - jump ? nearest : 0.0f;
+        else if (std::isfinite(nearest) && (z == 0 || nearest < z - jump))
+          out[i] = nearest;
       }
   }
 };

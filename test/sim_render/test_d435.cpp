@@ -356,6 +356,51 @@ TEST(D435, FatteningOnAStepIsTheSmearRadius)
   }
 }
 
+TEST(D435, FatteningOnBothSidesOfAnOpeningIsTheSmearRadiusWithTheShadowOn)
+{
+  // A wall at 0.6 m with a vertical slot to a background at 0.8 m, the stereo shadow on: the shadow is a strip of
+  // fx B (1 / 0.6 - 1 / 0.8) = 8.8 px along the slot's right side. A matcher fattens the wall into the slot by the
+  // radius on both sides, into the shadow's strip too, which narrows by as much: measured on every row, within a
+  // quarter pixel of the setting on each side (docs/d435.md#edge-smearing).
+  const CameraModel cam = d435Camera();
+  const unsigned int left = 300, right = 500, span = 20; // the slot's columns [left, right); counted +- span
+  IdealFrame f = flat(cam, 0.8f);
+  for (unsigned int v = 0; v < cam.height; ++v)
+    for (unsigned int u = 0; u < cam.width; ++u)
+      if (u < left || u >= right)
+        f.depth[static_cast<size_t>(v) * cam.width + u] = 0.6f;
+  const auto count = [&](const DepthImage &d, unsigned int v, unsigned int from, unsigned int to, bool wall) {
+    int n = 0;
+    for (unsigned int u = from; u < to; ++u)
+      n += wall ? (d.at(u, v) > 0 && d.at(u, v) < 700) : d.at(u, v) == 0;
+    return n;
+  };
+  D435Model plain(cam, only(false, false, true));
+  const DepthImage unsmeared = plain.apply(f);
+  for (int radius : {1, 2, 3}) {
+    D435Settings s = only(false, false, true);
+    s.edgeSmearing = true;
+    s.smearRadius = radius;
+    D435Model model(cam, s);
+    const DepthImage d = model.apply(f);
+    double leftShift = 0, rightShift = 0;
+    int narrowedByTheRadius = 0;
+    for (unsigned int v = 0; v < cam.height; ++v) {
+      leftShift += count(d, v, left - span, left + span, true) - static_cast<int>(span);
+      rightShift += count(d, v, right - span, right + span, true) - static_cast<int>(span);
+      const int shadow = count(unsmeared, v, right - span, right, false);
+      narrowedByTheRadius += shadow > radius && count(d, v, right - span, right, false) == shadow - radius;
+    }
+    leftShift /= cam.height;
+    rightShift /= cam.height;
+    std::cout << "  smear radius " << radius << " px, shadow on: the wall fattened by " << leftShift
+              << " px on the slot's left and " << rightShift << " px on its right (the shadow's side)\n";
+    EXPECT_NEAR(leftShift, radius, 0.25);
+    EXPECT_NEAR(rightShift, radius, 0.25);
+    EXPECT_EQ(narrowedByTheRadius, static_cast<int>(cam.height)) << "the shadow strip is narrower by the radius";
+  }
+}
+
 TEST(D435, FlyingPixelsAreTheirFractionOfTheEdgesPixelsAndReproducible)
 {
   // Stripes 8 px wide at 0.6 and 0.7 m: the two columns either side of each step are edge pixels, some 100 000 of

@@ -180,6 +180,88 @@ TEST(D435AngleNoise, AxialNoiseFollowsTheLawWithRangeAndIncidence)
   EXPECT_NE(da.mm, c.capture(vpHomogeneousMatrix(), false).depth.mm);
 }
 
+TEST(D435AngleNoise, HeldBeyondTheLawsFittedRangeAndNoDepthBeyondTheGrazingLimit)
+{
+  const CameraModel cam = d435Camera();
+  // The term is the law up to 60 degrees (the range it was fitted on) and its 60-degree value beyond.
+  const double intel = 0.08 / (424.2 * 0.05);
+  const auto nguyen = [&](double z, double t) {
+    return intel * z * z + 0.0001 / std::sqrt(z) * t * t / ((M_PI / 2 - t) * (M_PI / 2 - t));
+  };
+  D435Settings law;
+  law.angleNoise = AngleNoise::Nguyen;
+  const D435Model model(cam, law);
+  for (double t : {0.0, 30.0, 50.0, 60.0})
+    EXPECT_NEAR(model.sigma(0.6, t * deg), nguyen(0.6, t * deg), 1e-9) << t;
+  for (double t : {61.0, 70.0, 80.0, 89.0})
+    EXPECT_NEAR(model.sigma(0.6, t * deg), nguyen(0.6, 60 * deg), 1e-12) << t;
+
+  // A plane turned by 75 degrees at 0.6 m: across the central 240 x 240 pixels the incidence runs from about 60 to
+  // 90 degrees; every pixel beyond the limit has no depth, every one within reads (0.5 degree either side is left
+  // out for the normals' 8 bits).
+  D435Settings s = law;
+  s.leftBand = s.stereoShadow = false;
+  s.minRange = 0.1;
+  SimulatedD435 camera(turnedWall(0.6, 75 * deg), cam, s);
+  const D435Capture shot = camera.capture(vpHomogeneousMatrix(), false);
+  const vpColVector n = wallNormal(75 * deg);
+  int within = 0, beyond = 0, withinRead = 0, beyondRead = 0;
+  const ImageWindow w = centre(cam, 120);
+  for (unsigned int v = w.v0; v < w.v1(); ++v)
+    for (unsigned int u = w.u0; u < w.u1(); ++u) {
+      const size_t i = static_cast<size_t>(v) * cam.width + u;
+      const double zi = shot.ideal.depth[i];
+      if (zi <= 0)
+        continue;
+      vpColVector e = -1.0 * pointAt(cam, u, v, zi);
+      e.normalize();
+      const double theta = std::acos(std::min(1.0, std::abs(vpColVector::dotProd(e, n))));
+      if (theta < s.grazingLimit - 0.5 * deg) {
+        ++within;
+        withinRead += shot.depth.mm[i] > 0;
+      } else if (theta > s.grazingLimit + 0.5 * deg) {
+        ++beyond;
+        beyondRead += shot.depth.mm[i] > 0;
+      }
+    }
+  std::printf("grazing limit 75 deg: %d of %d pixels within it read, %d of %d beyond it\n", withinRead, within,
+              beyondRead, beyond);
+  EXPECT_GT(within, 5000);
+  EXPECT_GT(beyond, 5000);
+  EXPECT_EQ(withinRead, within);
+  EXPECT_EQ(beyondRead, 0);
+
+  // A 50 mm bore seen frontally from 0.6 m: its side is at 85 degrees and more and reads no depth, the face and the
+  // bottom read; at a limit of 90 degrees (none) the side reads.
+  Scene bore = turnedWall(0.6, 0);
+  Hole h;
+  h.wMh = holeOnWall(bore.wall, 0.0, 0.0);
+  bore.holes.push_back(h);
+  for (double limit : {75.0, 90.0}) {
+    D435Settings b = law;
+    b.grazingLimit = limit * deg;
+    SimulatedD435 c(bore, cam, b);
+    const D435Capture a = c.capture(vpHomogeneousMatrix(), false);
+    int side = 0, sideRead = 0, face = 0, faceRead = 0;
+    for (size_t i = 0; i < a.depth.mm.size(); ++i) {
+      if (a.ideal.depth[i] <= 0)
+        continue;
+      const bool onSide = std::abs(a.ideal.normal[3 * i + 2]) < 0.5;
+      (onSide ? side : face) += 1;
+      (onSide ? sideRead : faceRead) += a.depth.mm[i] > 0;
+    }
+    std::printf("bore at 0.6 m, grazing limit %.0f deg: %d of %d side pixels read, %d of %d face and bottom\n", limit,
+                sideRead, side, faceRead, face);
+    ASSERT_GT(side, 200);
+    EXPECT_GT(faceRead, 0.9 * face); // but for the left band and the shadow
+    if (limit < 90) {
+      EXPECT_EQ(sideRead, 0);
+    } else {
+      EXPECT_GT(sideRead, side / 2);
+    }
+  }
+}
+
 TEST(D435Materials, DropoutAndWrongDepthFractionsFollowTheMaterialAtEachAngle)
 {
   const CameraModel cam = d435Camera();

@@ -214,10 +214,11 @@ P2PVS_VECTOR_CLONES void measureRowSurfaceStepped(const RowModel &m, unsigned in
   measureRowOf<true, true>(m, v, u0, u1, z, uRight, shadowed, out, extra);
 }
 
-//! The angle term of the axial RMS noise (m) at depth z (m) and incidence theta (rad), capped at 80 degrees.
+//! The angle term of the axial RMS noise (m) at depth z (m) and incidence theta (rad), held beyond the laws' fitted
+//! range at its value at kAngleLawMaxIncidence (docs/d435.md#noise-and-incidence-angle).
 double angleTerm(AngleNoise law, double z, double theta)
 {
-  const double t = std::min(std::abs(theta), 80.0 * M_PI / 180.0), rest = 0.5 * M_PI - t;
+  const double t = std::min(std::abs(theta), kAngleLawMaxIncidence), rest = 0.5 * M_PI - t;
   switch (law) {
   case AngleNoise::None:
     return 0.0;
@@ -287,6 +288,9 @@ void surfaceEffects(const IdealFrame &ideal, const CameraModel &cam, const D435S
   const bool angle = s.angleNoise != AngleNoise::None;
   if (angle)
     extra.assign(out.size(), 0.0f);
+  // A pixel seen beyond the grazing limit that reads its own surface has no depth; one that reads another (fattened,
+  // flying) took that surface's match and keeps it.
+  const double cosGrazing = angle && s.grazingLimit < 0.5 * M_PI ? std::cos(s.grazingLimit) : -1.0;
   const bool materials = s.materialLayer && ideal.materials;
   const size_t nMaterials = materials ? ideal.materials->size() : 0;
   const double fx = cam.intrinsics.get_px(), fy = cam.intrinsics.get_py(), cx = cam.intrinsics.get_u0(),
@@ -305,13 +309,17 @@ void surfaceEffects(const IdealFrame &ideal, const CameraModel &cam, const D435S
         const double P[3] = {own * (u - cx) / fx, own * (v - cy) / fy, own};
         const double perRange = 1 / std::sqrt(P[0] * P[0] + P[1] * P[1] + P[2] * P[2]);
         const double e[3] = {-P[0] * perRange, -P[1] * perRange, -P[2] * perRange}; // toward the left imager
+        bool grazing = false;
         if (angle) {
           const double c = std::abs(n[0] * e[0] + n[1] * e[1] + n[2] * e[2]);
           const double f = s.angleNoise == AngleNoise::Nguyen ? 0.0001 / std::sqrt(own) : 0.022 * own * std::sqrt(own);
           extra[static_cast<size_t>(v - w.v0) * w.width + (u - w.u0)] =
               static_cast<float>(f * tables.angleFactor[tableIndex(c)]);
+          grazing = c < cosGrazing && z1 == ideal.depth[i];
+          if (grazing)
+            z1 = 0.0f;
         }
-        if (active) {
+        if (active && !grazing && z1 > 0) {
           const Material &mat = (*ideal.materials)[id];
           const double q[3] = {s.projectorOffset - P[0], -P[1], -P[2]};
           const double perQ = 1 / std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
@@ -334,13 +342,23 @@ void surfaceEffects(const IdealFrame &ideal, const CameraModel &cam, const D435S
   }
 }
 
+//! The unmatched mask's flags (D435Model::apply with smearing): the right imager's view of the pixel is blocked by a
+//! nearer surface, or it is in the left band.
+constexpr std::uint8_t kShadowed = 1, kInBand = 2;
+
 /*!
   Foreground fattening on the window's rows [v0, v1) and columns [u0, u1): a pixel next to a clearly nearer
   surface (or to no surface) takes that surface's depth. The nearest valid neighbour in the (2r+1)^2 square is a
   minimum, separable into one along the rows then one across them. out holds the window, row by row; rowMin
   the row minima of rows v0 - r .. v1 + r (clipped to the image).
+
+  With unmatched (rows from maskTop, columns from maskU0, maskStride a row; covering the window grown by r, clipped),
+  the stereo shadow and the left band come first, as a matcher has them: their pixels have no match of their own,
+  so they fatten nothing; a shadowed pixel takes a clearly nearer surface within r (the foreground's texture fills
+  the matching window there too) and has no depth (0) otherwise; a pixel of the band has none.
 */
 void smear(const float *in, unsigned int W, unsigned int H, const ImageWindow &w, int radius, float jump,
+           const std::uint8_t *unmatched, unsigned int maskU0, unsigned int maskTop, std::size_t maskStride,
            std::vector<float> &rowMin, std::vector<float> &out)
 {
   const float inf = std::numeric_limits<float>::infinity();
@@ -348,6 +366,9 @@ void smear(const float *in, unsigned int W, unsigned int H, const ImageWindow &w
   const unsigned int top = w.v0 > r ? w.v0 - r : 0, bottom = std::min(H, w.v1() + r);
   rowMin.resize(static_cast<size_t>(bottom - top) * w.width);
   out.resize(static_cast<size_t>(w.width) * w.height);
+  const auto flags = [&](unsigned int v, unsigned int u) -> std::uint8_t {
+    return unmatched ? unmatched[(v - maskTop) * maskStride + (u - maskU0)] : std::uint8_t{0};
+  };
   for (unsigned int v = top; v < bottom; ++v) {
     const float *row = in + static_cast<size_t>(v) * W;
     float *m = rowMin.data() + static_cast<size_t>(v - top) * w.width;
@@ -355,7 +376,7 @@ void smear(const float *in, unsigned int W, unsigned int H, const ImageWindow &w
       const unsigned int a = u > r ? u - r : 0, b = std::min(W, u + r + 1);
       float nearest = inf;
       for (unsigned int uu = a; uu < b; ++uu)
-        nearest = std::min(nearest, row[uu] > 0 ? row[uu] : inf);
+        nearest = std::min(nearest, row[uu] > 0 && flags(v, uu) == 0 ? row[uu] : inf);
       m[u - w.u0] = nearest;
     }
   }
@@ -368,7 +389,13 @@ void smear(const float *in, unsigned int W, unsigned int H, const ImageWindow &w
       for (unsigned int vv = a; vv < b; ++vv)
         nearest = std::min(nearest, rowMin[static_cast<size_t>(vv - top) * w.width + k]);
       const float z = row[k];
-      o[k] = nearest < inf && (z == 0 || nearest < z - jump) ? nearest : z;
+      const std::uint8_t f = flags(v, w.u0 + k);
+      if (f & kInBand)
+        o[k] = 0.0f;
+      else if (f & kShadowed)
+        o[k] = nearest < inf && nearest < z - jump ? nearest : 0.0f;
+      else
+        o[k] = nearest < inf && (z == 0 || nearest < z - jump) ? nearest : z;
     }
   }
 }
@@ -392,7 +419,7 @@ void flyingPixels(const float *ideal, unsigned int W, unsigned int H, const Imag
       const std::size_t i = static_cast<size_t>(v) * W + u;
       const float own = ideal[i];
       float z1 = zr[u - w.u0];
-      if (own > 0) {
+      if (own > 0 && z1 > 0) { // a pixel without a match (no depth after smearing) has none to fly
         float other = own, gap = jump;
         const auto offer = [&](std::size_t j) {
           const float n = ideal[j];
@@ -479,7 +506,9 @@ ImageMargins D435Model::margins() const
   const unsigned int shadow = !s.stereoShadow              ? 0
                               : disparity < m_camera.width ? static_cast<unsigned int>(std::ceil(disparity))
                                                            : m_camera.width;
-  return {smear, std::max(smear, shadow), smear, smear};
+  // With smearing the shadow comes first, on the window grown by the radius (smear()).
+  const unsigned int smearShadow = s.edgeSmearing && s.stereoShadow ? static_cast<unsigned int>(s.smearRadius) : 0u;
+  return {smear, std::min(m_camera.width, std::max(smear, shadow + smearShadow)), smear, smear};
 }
 
 ImageWindow D435Model::requiredRegion(const ImageWindow &window) const
@@ -541,11 +570,46 @@ void D435Model::apply(const IdealFrame &ideal, const ImageWindow &asked, DepthIm
 
   // The shadow scan starts right of the window by the margin, where nothing can shadow it any more. Rows go by
   // four (a short last block repeats its last row).
-  const unsigned int scanEnd = std::min(W, w.u1() + margins().right), n = scanEnd - w.u0;
+  const ImageMargins margin = margins();
+  const unsigned int scanEnd = std::min(W, w.u1() + margin.right), n = scanEnd - w.u0;
   m_uRight.resize(4 * static_cast<size_t>(n));
   m_shadowed.resize(4 * static_cast<size_t>(n));
-  if (s.edgeSmearing)
-    smear(ideal.depth.data(), W, H, w, s.smearRadius, static_cast<float>(s.smearJump), m_rowMin, m_smeared);
+  // With smearing, the shadow and the band are found first on the window grown by the radius: smear() fattens the
+  // foreground into them, and the rows below need not look again.
+  const bool unmatchedFirst = s.edgeSmearing && (s.stereoShadow || s.leftBand);
+  if (s.edgeSmearing) {
+    const unsigned int r = static_cast<unsigned int>(s.smearRadius);
+    const unsigned int top = w.v0 > r ? w.v0 - r : 0, bottom = std::min(H, w.v1() + r);
+    const unsigned int a0 = w.u0 > r ? w.u0 - r : 0, a1 = std::min(W, w.u1() + r), stride = a1 - a0;
+    if (unmatchedFirst) {
+      const unsigned int n2 = std::min(W, w.u0 + margin.right + w.width) - a0; // the scan starts where scanEnd does
+      if (m_uRight.size() < 4 * static_cast<size_t>(n2)) {
+        m_uRight.resize(4 * static_cast<size_t>(n2));
+        m_shadowed.resize(4 * static_cast<size_t>(n2));
+      }
+      m_unmatched.resize(static_cast<size_t>(bottom - top) * stride);
+      for (unsigned int v0 = top; v0 < bottom; v0 += 4) {
+        const double *uRight[4];
+        std::uint8_t *shadowed[4];
+        for (unsigned int i = 0; i < 4; ++i) {
+          const unsigned int v = std::min(v0 + i, bottom - 1);
+          rightColumns(ideal.depth.data() + static_cast<size_t>(v) * W, a0, n2, m.fxB, m_uRight.data() + i * n2);
+          uRight[i] = m_uRight.data() + i * n2;
+          shadowed[i] = m_shadowed.data() + i * n2;
+        }
+        shadowScan(uRight, n2, shadowed);
+        for (unsigned int i = 0; i < 4 && v0 + i < bottom; ++i) {
+          std::uint8_t *f = m_unmatched.data() + static_cast<size_t>(v0 + i - top) * stride;
+          for (unsigned int j = 0; j < stride; ++j)
+            f[j] = static_cast<std::uint8_t>((s.stereoShadow && shadowed[i][j] ? kShadowed : 0) |
+                                             (s.leftBand && uRight[i][j] < -0.5 ? kInBand : 0));
+        }
+      }
+      m.leftBand = m.stereoShadow = false; // applied by smear()
+    }
+    smear(ideal.depth.data(), W, H, w, s.smearRadius, static_cast<float>(s.smearJump),
+          unmatchedFirst ? m_unmatched.data() : nullptr, a0, top, stride, m_rowMin, m_smeared);
+  }
   const bool flying = s.flyingFraction > 0;
   if (flying) {
     const float *z = s.edgeSmearing ? m_smeared.data() : ideal.depth.data() + static_cast<size_t>(w.v0) * W + w.u0;
@@ -566,11 +630,13 @@ void D435Model::apply(const IdealFrame &ideal, const ImageWindow &asked, DepthIm
     std::uint8_t *shadowed[4];
     for (unsigned int i = 0; i < 4; ++i) {
       const unsigned int v = std::min(v0 + i, w.v1() - 1);
-      rightColumns(ideal.depth.data() + static_cast<size_t>(v) * W, w.u0, n, m.fxB, m_uRight.data() + i * n);
+      if (!unmatchedFirst)
+        rightColumns(ideal.depth.data() + static_cast<size_t>(v) * W, w.u0, n, m.fxB, m_uRight.data() + i * n);
       uRight[i] = m_uRight.data() + i * n;
       shadowed[i] = m_shadowed.data() + i * n;
     }
-    shadowScan(uRight, n, shadowed);
+    if (!unmatchedFirst)
+      shadowScan(uRight, n, shadowed);
     for (unsigned int i = 0; i < 4 && v0 + i < w.v1(); ++i) {
       const unsigned int v = v0 + i;
       const size_t row = static_cast<size_t>(v - w.v0) * w.width;

@@ -24,6 +24,10 @@ enum class AngleNoise {
   Ahn     //!< Ahn et al. 2019's term (a D435), 0.022 z^1.5 theta / (pi/2 - theta)^2 m
 };
 
+//! The largest incidence (rad) the angle terms were fitted to (Nguyen et al. 2012: 10 to 60 degrees); beyond it the
+//! model holds the term at its value there (docs/d435.md#noise-and-incidence-angle).
+constexpr double kAngleLawMaxIncidence = 60.0 * 3.14159265358979323846 / 180.0;
+
 //! Every effect can be switched off, leaving the ideal depth in 1 mm steps.
 struct D435Settings {
   double minRange = d435::kMinRange; //!< m; nearer measurements read 0
@@ -33,9 +37,12 @@ struct D435Settings {
   bool noise = true;                 //!< axial Gaussian noise
   bool leftBand = true;              //!< no depth where the right imager's field of view does not reach (left edge)
   bool stereoShadow = true;          //!< no depth where the right imager's view is blocked by a nearer surface
-  bool edgeSmearing = false;         //!< foreground fattening across depth edges
-  int smearRadius = 1;               //!< px
-  double smearJump = 0.02;           //!< m; a neighbour this much nearer counts as foreground
+  //! Foreground fattening across depth edges, into the stereo shadow too: a pixel without a match of its own (in the
+  //! shadow, or at grazing incidence) within smearRadius of a clearly nearer surface reads that surface
+  //! (docs/d435.md#edge-smearing).
+  bool edgeSmearing = false;
+  int smearRadius = 1;     //!< px
+  double smearJump = 0.02; //!< m; a neighbour this much nearer counts as foreground
   //! Flying pixels: this fraction of the pixels at a depth discontinuity (a 4-neighbour nearer or farther by more
   //! than flyingJump) read a depth drawn uniformly between their own surface's and that neighbour's, as a stereo
   //! matcher's window straddling both surfaces does (docs/d435.md#flying-pixels). 0: none (the default).
@@ -53,6 +60,13 @@ struct D435Settings {
     without them is a std::invalid_argument). None: none (the default).
   */
   AngleNoise angleNoise = AngleNoise::None;
+  /*!
+    With an angle term: the incidence (rad) beyond which a pixel that reads its own surface has no depth, as a
+    stereo matcher mostly returns none on a surface seen that obliquely (docs/d435.md#noise-and-incidence-angle;
+    an assumption). Between the laws' last fitted angle (kAngleLawMaxIncidence, 60 degrees) and this limit the term
+    is held at its value there. At or beyond pi/2: never. Unused without an angle term.
+  */
+  double grazingLimit = 75.0 * 3.14159265358979323846 / 180.0;
   /*!
     The material layer: each pixel's surface material (IdealFrame::material, ::normal) drops it or gives it a wrong
     depth with the probabilities of its Material at the angle between the normal and the projector-camera bisector
@@ -96,9 +110,9 @@ struct ImageMargins {
   The model can be computed on a window of the image only (a detector's search window), from ideal depth rendered
   on that window grown by margins(): the output inside the window is then the same, pixel for pixel, as the whole
   frame's. The stereo shadow looks right along the row for nearer surfaces; it reaches fx B (1 / z_near - 1 / z)
-  pixels, and the right margin is taken as fx B / minRange: a surface nearer than minRange (which the sensor
-  cannot measure itself) further right than that from the window is the one case in which the window is not
-  shadowed as the frame is.
+  pixels, and the right margin is taken as fx B / minRange (plus the smearing radius with smearing, which reads
+  the shadow round the window): a surface nearer than minRange (which the sensor cannot measure itself) further
+  right than that from the window is the one case in which the window is not shadowed as the frame is.
 */
 class D435Model
 {
@@ -122,7 +136,8 @@ public:
 
   //! Axial RMS noise (m) at depth z (m), Intel's model.
   double sigma(double z) const;
-  //! Axial RMS noise (m) at depth z (m) on a surface at incidence theta (rad): sigma(z) plus the angle term.
+  //! Axial RMS noise (m) at depth z (m) on a surface at incidence theta (rad): sigma(z) plus the angle term (held at
+  //! its kAngleLawMaxIncidence value beyond it; a pixel beyond D435Settings::grazingLimit has no depth at all).
   double sigma(double z, double theta) const;
   const D435Settings &settings() const { return m_settings; }
   const CameraModel &camera() const { return m_camera; }
@@ -140,6 +155,7 @@ private:
   std::vector<double> m_uRight;
   std::vector<std::uint8_t> m_shadowed;
   std::vector<float> m_rowMin, m_smeared, m_flying, m_surface, m_extraSigma;
+  std::vector<std::uint8_t> m_unmatched; // with smearing: the pixels round the window without a match (D435Model.cpp)
   // The material layer's and the angle term's tables, over sqrt(1 - cos theta) (D435Model.cpp).
   struct SurfaceTables {
     std::shared_ptr<const std::vector<Material>> materialsFor; // the materials the rows were made for
