@@ -284,3 +284,44 @@ TEST(HolePriorsAnalytic, ADeclaredHoleThatIsNotThereIsNotInGate)
   EXPECT_FALSE(d.found);
   EXPECT_EQ(d.failure, HoleDetectionFailure::NotInGate) << d.reason;
 }
+
+TEST(HolePriorsAnalytic, AShallowBlindBoresRimIsTakenOnItsPixelEdges)
+{
+  // The flange's centre (docs/detector.md#a-shallow-blind-bore): a 50 mm bore 12 mm deep, its flat bottom within the
+  // reach of the rim's bore-side points, which pull the free circle inwards and out of the diameter gate.
+  SyntheticHole h;
+  h.depth = 0.012;
+  const SyntheticScene scene{{h}};
+  const CameraIntrinsics K;
+  const vpHomogeneousMatrix wMc = scanPose(0.5, 0.05, 8, -6);
+  const vpHomogeneousMatrix cMh = wMc.inverse() * holePose(h);
+  HoleDetectorParams free;
+  free.diameterSigma = 0; // the free circle, as the gates see it
+  HoleDetectorParams params;
+  params.priors = layoutPriors({{0, 0, 0.05, "centre"}}, 0, vpHomogeneousMatrix(),
+                               vpHomogeneousMatrix(0.005, 0, 0, 0, 0, 0), wMc, 0.01, 0);
+  int right = 0, small = 0;
+  const int seeds = 10;
+  for (std::uint32_t seed = 1; seed <= seeds; ++seed) {
+    SensorEffects e;
+    e.seed = seed;
+    const auto depth = renderDepth(scene, wMc, K, e);
+    const HoleDetection plain = HoleDetector(free).detect(depth, K);
+    small += plain.found && plain.radius < 0.025 - 0.0005;
+    const HoleDetection d = HoleDetector(params).detect(depth, K);
+    if (!d.found) {
+      ADD_FAILURE() << "seed " << seed << ": " << d.reason;
+      continue;
+    }
+    double centre, axis;
+    poseErrors(d.cMh, cMh, centre, axis);
+    right += centre <= 0.001 && axis <= 0.5;
+    ASSERT_EQ(d.openings.size(), 1u);
+    EXPECT_NEAR(d.openings[0].diameter, 0.05, 3.29 * std::hypot(d.openings[0].diameterSigma, 0.05e-3)) << seed;
+  }
+  std::printf("shallow blind bore: the free circle 0.5 mm or more too small in %d of %d frames; with priors %d of %d "
+              "right\n",
+              small, seeds, right, seeds);
+  EXPECT_GE(small, seeds / 2); // the failure this is about
+  EXPECT_EQ(right, seeds);
+}
