@@ -416,6 +416,13 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
     const double x = mouth.radiusExcess;
     S.topLeftCorner<3, 3>() += x * x * (Eigen::Matrix3d::Identity() - plane->n * plane->n.transpose());
   }
+  if (dropouts.closed && mouth.inliers > 0) {
+    // A closed wall's rim is ragged where few of its pixels were measured, and the raggedness is shared by the rim
+    // points of one closing square (2r + 1 pixels along the rim): the centre's variance from the circle's residuals
+    // with that many fewer independent points, 2 rms^2 (2r + 1) / inliers along each direction in the wall.
+    const double share = 2.0 * mouth.rms * mouth.rms * (2 * kDropoutClosingPixels + 1) / mouth.inliers;
+    S.topLeftCorner<3, 3>() += share * (Eigen::Matrix3d::Identity() - plane->n * plane->n.transpose());
+  }
   if (!S.allFinite())
     return failed(HoleDetectionFailure::BadInput, "non-finite covariance");
   d.covariance.resize(6, 6);
