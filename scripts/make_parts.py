@@ -489,8 +489,8 @@ scan:
 SERVO = """{header}# p2pvs servo config/parts/{name}_servo.yaml --out out/{name}_servo
 # p2pvs campaign config/parts/{name}_servo.yaml --out out/{name}_campaign
 
-duration: 30.0
-start_delay: 1.0
+duration: 6.0               # the time-optimal bound from the campaign's starts is 2 to 3 s (docs/parts.md)
+start_delay: 0.5
 tolerance: 0.0001
 axis_length: 0.1
 seed: 1
@@ -506,14 +506,57 @@ poses:
   cMt: [0, 0.15, 0, 0, 0, 0]                # the tool on the camera's side, its axis 0.15 m beside the optical axis
 robot: kinematic
 camera: d435
-{scene}campaign:
+{scene}  floor: {{enabled: false}}  # seen beside the part or through its holes the floor defeats the detector (docs/parts.md)
+campaign:
   runs: 100
   seed: 1000
   d: [0.45, 0.55]
   l: [0.0, 0.05]
   theta: [-8, 8]
   phi: [-8, 8]
+  fixture_error_mm: 10      # each run's part believed off its true pose by up to +-10 mm along each axis of p
+  fixture_error_deg: 3      # and +-3 deg about each; runs.csv gets the drawn error and the hole the tool ended on
 """
+
+# The whole chain (the simulated KR120, the rendered D435, the fused filter, the acceleration policy) on one hole of
+# the part; scripts/part_chain.py runs it on each hole in turn. The part faces the robot as the paper's wall does,
+# its centre 0.2 m nearer than the paper's hole (wMh of config/paper_experiment_full.yaml): with the 0.4 m stand-off
+# the goal is then where the paper's is, in the KR120's reach (at the paper's 2.4 m the goal has no IK solution).
+CHAIN = """{header}# The whole chain on one hole:   p2pvs servo config/parts/{name}_chain.yaml --out out/{name}_chain
+# on each hole of the part:      python3 scripts/part_chain.py config/parts/{name}_chain.yaml --out out/{name}_chain
+
+duration: 10.0
+start_delay: 1.0
+tolerance: 0.0001
+axis_length: 0.1
+seed: 1
+servo:
+  form: pseudo_inverse_tool
+  tau: 0.004
+  v_max: 0.05
+  w_max: 40.0
+  saturation: {{type: acceleration, a_max: 1.0, alpha_max: 100.0, gain_t: 10.0, gain_r: 10.0}}
+poses:
+  initial_cMh: [0.03, 0.12, 0.5, 0, 6, 4]   # the target seen from the camera at the start (0.5 m away)
+  desired_cMh: [0, 0.15, 0.4, 0, 0, 0]      # the stand-off: 0.4 m in front of the target's mouth
+  cMt: [0, 0.15, 0, 0, 0, 0]                # the tool on the camera's side, its axis 0.15 m beside the optical axis
+robot:
+  type: kr120
+  config: ../kr120r2500pro.yaml
+camera:
+  type: d435
+measurement:
+  filter: fused
+fixture:                    # the part is believed a little off where it is; the detector is told its holes
+  error_mm: [2, -3, 1]
+  error_deg: [0.3, -0.2, 0.5]
+  tolerance_mm: 5
+  tolerance_deg: 1
+{scene}  floor: {{enabled: false}}  # seen through the through bolt holes the floor defeats the detector (docs/parts.md)
+"""
+
+
+CHAIN_PARTS = ("flange",)
 
 
 def main(argv):
@@ -535,6 +578,11 @@ def main(argv):
             for suffix, template in (("", RENDER), ("_scan", SCAN), ("_servo", SERVO)):
                 with open(os.path.join(out, name + suffix + ".yaml"), "w") as f:
                     f.write(template.format(header=header, name=name, scene=scene))
+            if name in CHAIN_PARTS:
+                chain_scene = scene.replace("    pose: [0, 0, 0, 0, 0, 0]  # wMp: the part in the world",
+                                            "    pose: [2.2, 0, 0.6, -90, 0, -90]  # wMp: the part in the world")
+                with open(os.path.join(out, name + "_chain.yaml"), "w") as f:
+                    f.write(CHAIN.format(header=header, name=name, scene=chain_scene))
         print("%s: %d triangles, %d vertices, volume %.1f cm^3, %d holes" %
               (name, len(mesh.triangles), len(mesh.vertices), volume / 1000, len(holes)))
     return 0

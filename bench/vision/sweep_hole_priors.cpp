@@ -21,6 +21,7 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -56,12 +57,14 @@ namespace
 
 struct Counts {
   int frames = 0, right = 0, withinTargets = 0, wrong = 0, ambiguous = 0, notInGate = 0, notFound = 0;
+  int axisWithin2 = 0; //!< right, with the axis within 2 deg (the bore-fitted axis of the boss, docs/parts.md)
   double worstCentreMm = 0, worstAxisDeg = 0;
   void add(const Counts &o)
   {
     frames += o.frames;
     right += o.right;
     withinTargets += o.withinTargets;
+    axisWithin2 += o.axisWithin2;
     wrong += o.wrong;
     ambiguous += o.ambiguous;
     notInGate += o.notInGate;
@@ -73,10 +76,10 @@ struct Counts {
 
 void print(const char *what, const Counts &c)
 {
-  std::printf("%-10s %5d frames: right %5d (within 1 mm and 0.5 deg %5d), wrong %d, ambiguous %4d, not in gate %4d, "
-              "not found %4d; worst right %.2f mm %.3f deg\n",
-              what, c.frames, c.right, c.withinTargets, c.wrong, c.ambiguous, c.notInGate, c.notFound, c.worstCentreMm,
-              c.worstAxisDeg);
+  std::printf("%-10s %5d frames: right %5d (within 1 mm and 0.5 deg %5d; axis within 2 deg %5d), wrong %d, ambiguous "
+              "%4d, not in gate %4d, not found %4d; worst right %.2f mm %.3f deg\n",
+              what, c.frames, c.right, c.withinTargets, c.axisWithin2, c.wrong, c.ambiguous, c.notInGate, c.notFound,
+              c.worstCentreMm, c.worstAxisDeg);
 }
 
 } // namespace
@@ -125,6 +128,7 @@ int main(int argc, char **argv)
   // The part: its scene, its declared holes (true world poses) and the source the priors are built from.
   Scene scene;
   std::vector<LayoutHole> layout;
+  std::optional<PartPriorSource> source; // a part from CAD: its declared hole frames (a tilted bore's too)
   vpHomogeneousMatrix wMp;
   if (config.empty()) {
     layout = part == "flange" ? flangeLayout() : plateLayout();
@@ -141,6 +145,7 @@ int main(int argc, char **argv)
     wMp = scene.part->wMp;
     for (const PartHole &h : scene.part->holes)
       layout.push_back({h.pMh[0][3], h.pMh[1][3], h.diameter, h.name});
+    source = partPriorSource(scene, scene.part->wMh(scene.part->target), FixtureSpec{});
     part = std::filesystem::path(config).stem().string();
   }
   if (!(window >= 0))
@@ -164,7 +169,9 @@ int main(int argc, char **argv)
   Counts total;
   double ms = 0;
   for (std::size_t target = 0; target < layout.size(); ++target) {
-    const double D = nearestNeighbour(layout, target);
+    // A part of one hole (the bosses) has no neighbour: its fraction is of kLoneHoleScale.
+    constexpr double kLoneHoleScale = 0.01;
+    const double D = layout.size() > 1 ? nearestNeighbour(layout, target) : kLoneHoleScale;
     Counts c;
     int k = 0;
     std::map<std::string, bool> drawn; // the verdicts of this target already written as overlays
@@ -180,7 +187,17 @@ int main(int argc, char **argv)
       const vpHomogeneousMatrix error(f * D * std::cos(a), f * D * std::sin(a), 0, 0, 0, 0);
       HoleDetectorParams params;
       params.searchWindowDiameters = window;
-      params.priors = layoutPriors(layout, target, wMp, error, wMc, (bound == "max" ? maxFraction : f) * D, 0);
+      const double told = (bound == "max" ? maxFraction : f) * D;
+      if (source) {
+        // The loop's own priors (PartPriors.cpp): each declared hole's frame, its axis tilted or not.
+        PartPriorSource s = *source;
+        s.target = target;
+        s.believedWMp = wMp * error;
+        s.toleranceTranslation = told;
+        params.priors = holePriorsAt(s, wMc);
+      } else {
+        params.priors = layoutPriors(layout, target, wMp, error, wMc, told, 0);
+      }
       detector.setParams(params);
       const D435Capture shot = camera.capture(wMc, false);
       const HoleDetection det = detector.detect(shot.depth.mm, K);
@@ -196,6 +213,7 @@ int main(int argc, char **argv)
         if (right) {
           ++c.right;
           c.withinTargets += centreMm <= 1.0 && axisDeg <= 0.5;
+          c.axisWithin2 += axisDeg <= 2.0;
           c.worstCentreMm = std::max(c.worstCentreMm, centreMm);
           c.worstAxisDeg = std::max(c.worstAxisDeg, axisDeg);
         } else {

@@ -5,8 +5,8 @@
 # p2pvs servo config/parts/boss_r50_servo.yaml --out out/boss_r50_servo
 # p2pvs campaign config/parts/boss_r50_servo.yaml --out out/boss_r50_campaign
 
-duration: 30.0
-start_delay: 1.0
+duration: 6.0               # the time-optimal bound from the campaign's starts is 2 to 3 s (docs/parts.md)
+start_delay: 0.5
 tolerance: 0.0001
 axis_length: 0.1
 seed: 1
@@ -36,6 +36,7 @@ scene:
         depth: 30.0
         through: false
         chamfer: [1.0, 1.0]
+  floor: {enabled: false}  # seen beside the part or through its holes the floor defeats the detector (docs/parts.md)
 campaign:
   runs: 100
   seed: 1000
@@ -43,3 +44,5 @@ campaign:
   l: [0.0, 0.05]
   theta: [-8, 8]
   phi: [-8, 8]
+  fixture_error_mm: 10      # each run's part believed off its true pose by up to +-10 mm along each axis of p
+  fixture_error_deg: 3      # and +-3 deg about each; runs.csv gets the drawn error and the hole the tool ended on

@@ -25,9 +25,44 @@ const char *const kRunsCsvHeader = "index,seed,d,l,theta,phi,status,converged,t_
 const char *const kMountErrorColumns = "mount_tx_mm,mount_ty_mm,mount_tz_mm,mount_rx_deg,mount_ry_deg,mount_rz_deg,"
                                        "expected_lateral_mm,expected_axis_deg,servo_lateral_mm,servo_axis_deg";
 
+const char *const kFixtureErrorColumns = "fixture_tx_mm,fixture_ty_mm,fixture_tz_mm,fixture_rx_deg,fixture_ry_deg,"
+                                         "fixture_rz_deg,final_lateral_mm,final_axis_deg,aligned_hole,"
+                                         "aligned_hole_distance_mm,wrong_hole";
+
+namespace
+{
+
+bool drawsFixtureError(const CampaignSpec &campaign)
+{
+  return campaign.fixtureErrorTranslation > 0 || campaign.fixtureErrorRotation > 0;
+}
+
+std::string headerWith(bool mount, bool fixture)
+{
+  return std::string(kRunsCsvHeader) + (mount ? std::string(",") + kMountErrorColumns : "") +
+         (fixture ? std::string(",") + kFixtureErrorColumns : "");
+}
+
+} // namespace
+
 std::string runsCsvHeader(const CampaignSpec &campaign)
 {
-  return std::string(kRunsCsvHeader) + (campaign.mountError.any() ? std::string(",") + kMountErrorColumns : "");
+  return headerWith(campaign.mountError.any(), drawsFixtureError(campaign));
+}
+
+std::string fixtureErrorValues(const CampaignRow &r)
+{
+  std::ostringstream out;
+  out << std::setprecision(12);
+  const vpHomogeneousMatrix &m = r.fixtureError ? *r.fixtureError : vpHomogeneousMatrix();
+  const vpThetaUVector tu(m.getRotationMatrix());
+  for (int i = 0; i < 3; ++i)
+    out << ',' << 1e3 * m[i][3];
+  for (int i = 0; i < 3; ++i)
+    out << ',' << vpMath::deg(tu[i]);
+  out << ',' << r.finalLateralMm << ',' << r.finalAxisDeg << ',' << r.alignedHoleName << ',' << r.alignedHoleDistanceMm
+      << ',' << int(r.wrongHole);
+  return out.str();
 }
 
 std::string mountErrorValues(const CampaignRow &r)
@@ -60,6 +95,8 @@ std::string runsCsvRow(const CampaignRow &r)
       << r.maxAngAccNorm << ',' << r.limitViolations;
   if (r.mount)
     out << mountErrorValues(r);
+  if (r.fixtureError)
+    out << fixtureErrorValues(r);
   return out.str();
 }
 
@@ -68,10 +105,7 @@ void writeRunsCsv(const std::string &path, const std::vector<CampaignRow> &rows)
   std::ofstream out(path);
   if (!out)
     throw std::runtime_error(path + ": cannot write");
-  out << kRunsCsvHeader;
-  if (!rows.empty() && rows.front().mount)
-    out << ',' << kMountErrorColumns;
-  out << '\n';
+  out << headerWith(!rows.empty() && rows.front().mount, !rows.empty() && rows.front().fixtureError) << '\n';
   for (const CampaignRow &r : rows)
     out << runsCsvRow(r) << '\n';
 }
@@ -83,10 +117,16 @@ std::vector<CampaignRow> readRunsCsv(const std::string &path)
     throw std::runtime_error(path + ": cannot read");
   std::string line;
   std::getline(in, line);
-  const bool withMount = line == std::string(kRunsCsvHeader) + "," + kMountErrorColumns;
-  if (line != kRunsCsvHeader && !withMount)
+  bool withMount = false, withFixture = false;
+  if (line == headerWith(true, true))
+    withMount = withFixture = true;
+  else if (line == headerWith(true, false))
+    withMount = true;
+  else if (line == headerWith(false, true))
+    withFixture = true;
+  else if (line != kRunsCsvHeader)
     throw std::runtime_error(path + ": not a p2pvs runs.csv (unexpected header)");
-  const size_t fields = withMount ? 25 : 15;
+  const size_t fixtureAt = withMount ? 25 : 15, fields = fixtureAt + (withFixture ? 11 : 0);
   std::vector<CampaignRow> rows;
   int lineNo = 1;
   while (std::getline(in, line)) {
@@ -126,6 +166,18 @@ std::vector<CampaignRow> readRunsCsv(const std::string &path)
         r.mount = m;
         r.finalLateralMm = std::stod(f[23]);
         r.finalAxisDeg = std::stod(f[24]);
+      }
+      if (withFixture) {
+        const size_t k = fixtureAt;
+        r.fixtureError = vpHomogeneousMatrix(
+            vpTranslationVector(1e-3 * std::stod(f[k]), 1e-3 * std::stod(f[k + 1]), 1e-3 * std::stod(f[k + 2])),
+            vpThetaUVector(vpMath::rad(std::stod(f[k + 3])), vpMath::rad(std::stod(f[k + 4])),
+                           vpMath::rad(std::stod(f[k + 5]))));
+        r.finalLateralMm = std::stod(f[k + 6]);
+        r.finalAxisDeg = std::stod(f[k + 7]);
+        r.alignedHoleName = f[k + 8];
+        r.alignedHoleDistanceMm = std::stod(f[k + 9]);
+        r.wrongHole = f[k + 10] == "1";
       }
       rows.push_back(r);
     } catch (const std::exception &) {
@@ -219,6 +271,21 @@ nlohmann::json summarizeCampaign(const std::vector<CampaignRow> &rows, const Run
                         {"final_axis_deg", percentiles(axis)},
                         {"expected_lateral_mm", percentiles(expectedLateral)},
                         {"expected_axis_deg", percentiles(expectedAxis)}};
+  }
+  if (drawsFixtureError(campaign)) {
+    // The part believed off its true pose: how many runs ended aligned with another hole than the target, by the
+    // truth (the declared mouth nearest the tool's final axis).
+    int wrong = 0;
+    json aligned = json::object();
+    for (const CampaignRow &r : rows)
+      if (r.status.rfind("error", 0) != 0) {
+        wrong += r.wrongHole;
+        aligned[r.alignedHoleName] = aligned.value(r.alignedHoleName, 0) + 1;
+      }
+    j["fixture_error"] = {{"translation_mm", 1e3 * campaign.fixtureErrorTranslation},
+                          {"rotation_deg", vpMath::deg(campaign.fixtureErrorRotation)},
+                          {"wrong_hole", wrong},
+                          {"aligned_hole", aligned}};
   }
   return j;
 }

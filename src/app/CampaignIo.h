@@ -20,6 +20,10 @@ extern const char *const kMountErrorColumns;
 std::string runsCsvHeader(const CampaignSpec &campaign);
 //! A row's kMountErrorColumns, each after a comma: the drawn error, the expected and the final true alignment.
 std::string mountErrorValues(const CampaignRow &row);
+//! The columns runs.csv gains, last, when the campaign draws a fixture error (campaign.fixture_error_mm/_deg).
+extern const char *const kFixtureErrorColumns;
+//! A row's kFixtureErrorColumns, each after a comma: the drawn error, the final true alignment, the hole aligned with.
+std::string fixtureErrorValues(const CampaignRow &row);
 //! runs.csv: one row per run, in the order of the rows.
 void writeRunsCsv(const std::string &path, const std::vector<CampaignRow> &rows);
 std::vector<CampaignRow> readRunsCsv(const std::string &path);

@@ -96,7 +96,7 @@ int runServoCommand(const ServoOptions &o)
       log.write(r, extra);
       if (video && rig.depth) {
         const DepthView d = rig.depth();
-        video->observe(r, d.depth, d.camera, ic);
+        video->observe(r, d.depth, d.camera, ic, d.detection, d.priors);
       } else if (video) {
         video->observe(r, nullptr, nullptr, ic);
       }

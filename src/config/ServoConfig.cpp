@@ -297,12 +297,13 @@ ServoConfigFile loadServoConfig(const ConfigNode &root)
                    : "a hole in front of the camera (z > 0)");
 
   f.files = {root.file()};
+  // The scene first: a part sets the run's hole pose (its target's), which the KR120's reach check needs.
+  c.scene = loadScene(root.childOrEmpty("scene"), c.wMh);
+  c.wMh = runHolePose(c.scene, poses, c.wMh);
   c.robot = readRobot(root, c, f.files);
   c.camera = readCamera(root, c.seed);
   c.measurement = readMeasurement(root.childOrEmpty("measurement"), c.camera);
   c.safety = readSafety(root.childOrEmpty("safety"));
-  c.scene = loadScene(root.childOrEmpty("scene"), c.wMh);
-  c.wMh = runHolePose(c.scene, poses, c.wMh);
   BoreGeometry declaredBore;
   if (c.scene.part) {
     const PartHole &h = c.scene.part->targetHole();

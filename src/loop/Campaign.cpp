@@ -10,6 +10,7 @@
 
 #include <p2pvs/loop/IdealKinematicLoop.h>
 #include <p2pvs/loop/ParallelFor.h>
+#include <p2pvs/loop/PartPriors.h>
 #include <p2pvs/loop/Rig.h>
 #include <p2pvs/loop/ServoLoop.h>
 
@@ -126,6 +127,8 @@ CampaignRow runCampaignRun(const RunSpec &servo, const CampaignSpec &campaign, i
   if (row.mount)
     applyMountError(c, row.mount->cbMc);
   c.fixture = campaignFixture(c.fixture, campaign, index);
+  if (campaign.fixtureErrorTranslation > 0 || campaign.fixtureErrorRotation > 0)
+    row.fixtureError = c.fixture.error;
   const ServoSummary s =
       runsOnIdealKinematicLoop(c, static_cast<bool>(onCycle)) ? runIdealKinematic(c) : runServoLoop(c, onCycle, stop);
   if (summary)
@@ -141,6 +144,14 @@ CampaignRow runCampaignRun(const RunSpec &servo, const CampaignSpec &campaign, i
   row.limitViolations = static_cast<int>(s.limitViolations);
   row.finalLateralMm = s.finalLateralMm;
   row.finalAxisDeg = s.finalAxisDeg;
+  // Which hole the tool ended on, by the truth: a wrong one is the failure the priors must never cause.
+  const std::size_t aligned = declaredHoleNearestAxis(c.scene, s.finalWMt, &row.alignedHoleDistanceMm);
+  row.alignedHoleDistanceMm *= 1e3;
+  if (!declaredHolePoses(c.scene).empty()) {
+    row.alignedHole = static_cast<int>(aligned);
+    row.alignedHoleName = declaredHoleName(c.scene, aligned);
+    row.wrongHole = aligned != declaredTarget(c.scene, c.wMh);
+  }
   return row;
 }
 
@@ -164,6 +175,8 @@ std::vector<CampaignRow> runCampaignRuns(const RunSpec &servo, const CampaignSpe
         }
         failed.status = std::string("error: ") + e.what();
         failed.mount = campaignMountError(servo, campaign, index);
+        if (campaign.fixtureErrorTranslation > 0 || campaign.fixtureErrorRotation > 0)
+          failed.fixtureError = drawFixtureError(campaign, index);
         return failed;
       }
     };

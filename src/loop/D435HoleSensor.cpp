@@ -62,6 +62,7 @@ HoleMeasurement D435HoleSensor::measure(const vpHomogeneousMatrix &wMc, double t
     params.expectedPosition = vpColVector((wMc.inverse() * m_last.wMc * m_last.cMh).getTranslationVector());
   if (m_priors)
     params.priors = holePriorsAt(*m_priors, m_believedWMc ? m_believedWMc() : wMc);
+  m_lastPriors = params.priors;
   const bool boreWanted = params.fitBoreAxis;
   const bool fitBore = boreWanted && !(m_boreNormal && m_framesSinceBoreCheck + 1 < m_boreCheckEvery);
   params.fitBoreAxis = fitBore;

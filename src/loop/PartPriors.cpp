@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include <p2pvs/loop/PartPriors.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace p2pvs
 {
@@ -27,6 +29,37 @@ std::size_t nearestDeclaredHole(const Scene &scene, const vpTranslationVector &w
         (poses[nearest].getTranslationVector() - wP).frobeniusNorm())
       nearest = k;
   return nearest;
+}
+
+std::size_t declaredHoleNearestAxis(const Scene &scene, const vpHomogeneousMatrix &wMt, double *distance)
+{
+  const std::vector<vpHomogeneousMatrix> poses = declaredHolePoses(scene);
+  const vpTranslationVector o = wMt.getTranslationVector();
+  const vpColVector z = wMt.getRotationMatrix().getCol(2);
+  std::size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const vpTranslationVector d = poses[k].getTranslationVector() - o;
+    const double along = d[0] * z[0] + d[1] * z[1] + d[2] * z[2];
+    const double across = std::sqrt(std::max(0.0, d.sumSquare() - along * along));
+    if (across < best) {
+      best = across;
+      nearest = k;
+    }
+  }
+  if (distance)
+    *distance = best;
+  return nearest;
+}
+
+std::size_t declaredTarget(const Scene &scene, const vpHomogeneousMatrix &wMhTarget)
+{
+  return scene.part ? scene.part->target : nearestDeclaredHole(scene, wMhTarget.getTranslationVector());
+}
+
+std::string declaredHoleName(const Scene &scene, std::size_t i)
+{
+  return scene.part ? scene.part->holes.at(i).name : "hole " + std::to_string(i + 1);
 }
 
 PartPriorSource partPriorSource(const Scene &scene, const vpHomogeneousMatrix &wMhTarget, const FixtureSpec &fixture)

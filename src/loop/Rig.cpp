@@ -82,7 +82,14 @@ void addSensor(Rig &rig, const RunSpec &c, const D435CameraSpec &d)
     return;
   }
   D435HoleSensor *s = sensor.get();
-  rig.depth = [s]() { return DepthView{&s->lastCapture().depth, &s->camera()}; };
+  rig.depth = [s]() {
+    DepthView v{&s->lastCapture().depth, &s->camera()};
+    if (s->lastPriors()) { // the holes the detector was told, for the video's depth panel
+      v.detection = &s->lastDetection();
+      v.priors = &*s->lastPriors();
+    }
+    return v;
+  };
   rig.sensorCounters = [s]() { return SensorCounters{s->frames(), s->boreChecks()}; };
   rig.setMovingPrimitives = [s](std::function<std::vector<Primitive>(double)> at) {
     s->setMovingPrimitives(std::move(at));

@@ -62,6 +62,7 @@ ServoSummary SummaryAccumulator::finish(const vpHomogeneousMatrix &wMt, const vp
   m_sum.finalLateralMm = 1000 * a.lateral;
   m_sum.finalDepthMm = 1000 * a.depth;
   m_sum.finalAxisDeg = vpMath::deg(a.axis);
+  m_sum.finalWMt = wMt;
   return m_sum;
 }
 

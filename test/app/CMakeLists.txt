@@ -11,3 +11,6 @@ add_dependencies(test_app_cli_config p2pvs)
 p2pvs_add_test(test_app_resume SOURCES test_resume.cpp TIMEOUT 900)
 target_compile_definitions(test_app_resume PRIVATE P2PVS_EXE="$<TARGET_FILE:p2pvs>")
 add_dependencies(test_app_resume p2pvs)
+if(TARGET p2pvs_parts)
+  add_dependencies(test_app_campaign p2pvs_parts) # the shipped flange's mesh
+endif()

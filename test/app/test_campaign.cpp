@@ -11,6 +11,7 @@
 
 #include <p2pvs/config/ServoConfig.h>
 #include <p2pvs/loop/Campaign.h>
+#include <p2pvs/loop/PartPriors.h>
 
 #include "CampaignIo.h"
 
@@ -144,4 +145,66 @@ TEST(Campaign, RunsCsvWithAMountErrorRoundTrips)
   EXPECT_NEAR(back[0].mount->expectedAxis, m.expectedAxis, 1e-14);
   EXPECT_DOUBLE_EQ(back[0].finalLateralMm, 6.25);
   EXPECT_DOUBLE_EQ(back[0].finalAxisDeg, 0.5);
+}
+
+// campaign.fixture_error_mm/_deg (docs/parts.md): each run's drawn error of the part's believed pose and the hole the
+// tool ended on, by the truth, last in runs.csv and read back.
+TEST(Campaign, RunsCsvWithAFixtureErrorCarriesTheDrawnErrorAndTheHoleAlignedWith)
+{
+  p2pvs::CampaignSpec spec;
+  spec.fixtureErrorTranslation = 0.01;
+  EXPECT_EQ(p2pvs::runsCsvHeader(spec), std::string(p2pvs::kRunsCsvHeader) + "," + p2pvs::kFixtureErrorColumns);
+  spec.mountError.translation = 1e-3;
+  EXPECT_EQ(p2pvs::runsCsvHeader(spec),
+            std::string(p2pvs::kRunsCsvHeader) + "," + p2pvs::kMountErrorColumns + "," + p2pvs::kFixtureErrorColumns);
+  p2pvs::CampaignRow row;
+  row.index = 2;
+  row.status = "ok";
+  row.finalLateralMm = 0.04;
+  row.finalAxisDeg = 0.01;
+  row.fixtureError = vpHomogeneousMatrix(vpTranslationVector(8e-3, -3e-3, 1e-3), vpThetaUVector(0.02, -0.01, 0.05));
+  row.alignedHoleName = "bolt2";
+  row.alignedHoleDistanceMm = 0.04;
+  row.wrongHole = true;
+  const fs::path f = fs::temp_directory_path() / ("p2pvs_fixture_runs_" + std::to_string(getpid()) + ".csv");
+  p2pvs::writeRunsCsv(f.string(), {row});
+  const std::vector<p2pvs::CampaignRow> back = p2pvs::readRunsCsv(f.string());
+  fs::remove(f);
+  ASSERT_EQ(back.size(), 1u);
+  ASSERT_TRUE(back[0].fixtureError);
+  for (unsigned int i = 0; i < 3; ++i)
+    for (unsigned int j = 0; j < 4; ++j)
+      EXPECT_NEAR((*back[0].fixtureError)[i][j], (*row.fixtureError)[i][j], 1e-12);
+  EXPECT_EQ(back[0].alignedHoleName, "bolt2");
+  EXPECT_TRUE(back[0].wrongHole);
+  EXPECT_DOUBLE_EQ(back[0].finalLateralMm, 0.04);
+}
+
+// A run of the flange's campaign: the error the run drew is the one recorded, and by the simulator's truth the tool
+// ends on the target, bolt1; a tool on another bolt's axis would be counted as that bolt.
+TEST(Campaign, AFlangeRunRecordsItsFixtureErrorAndTheHoleTheToolEndedOn)
+{
+  const p2pvs::ServoConfigFile f = p2pvs::loadServoConfigFile("config/parts/flange_servo.yaml");
+  ASSERT_TRUE(f.run.scene.part);
+  ASSERT_GT(f.campaign.fixtureErrorTranslation, 0);
+  const p2pvs::CampaignRow row = p2pvs::runCampaignRun(f.run, f.campaign, 0);
+  ASSERT_TRUE(row.fixtureError);
+  const vpHomogeneousMatrix drawn = p2pvs::drawFixtureError(f.campaign, 0);
+  for (unsigned int i = 0; i < 3; ++i)
+    for (unsigned int j = 0; j < 4; ++j)
+      EXPECT_DOUBLE_EQ((*row.fixtureError)[i][j], drawn[i][j]);
+  EXPECT_GT(drawn.getTranslationVector().frobeniusNorm(), 1e-3); // the part is believed off: the priors are at work
+  EXPECT_EQ(row.alignedHoleName, "bolt1");
+  EXPECT_FALSE(row.wrongHole);
+  EXPECT_TRUE(row.converged) << row.status << ", final max|e| " << row.finalErrorMax;
+  // The classification itself: a tool whose axis runs through bolt2's mouth, 0.4 m out along it, is on bolt2.
+  const p2pvs::Part &part = *f.run.scene.part;
+  std::size_t bolt2 = 0;
+  while (part.holes[bolt2].name != "bolt2")
+    ++bolt2;
+  const vpHomogeneousMatrix wMt = part.wMh(bolt2) * vpHomogeneousMatrix(0.0003, 0, -0.4, 0, 0, 0);
+  double across = 0;
+  EXPECT_EQ(p2pvs::declaredHoleNearestAxis(f.run.scene, wMt, &across), bolt2);
+  EXPECT_NEAR(across, 3e-4, 1e-9);
+  EXPECT_NE(p2pvs::declaredTarget(f.run.scene, f.run.wMh), bolt2);
 }

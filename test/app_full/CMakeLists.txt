@@ -10,3 +10,8 @@ p2pvs_add_test(test_safety_cli SOURCES test_safety_cli.cpp LIBS p2pvs_app TIMEOU
 target_compile_definitions(test_safety_cli PRIVATE P2PVS_EXE="$<TARGET_FILE:p2pvs>")
 target_include_directories(test_safety_cli PRIVATE ${PROJECT_SOURCE_DIR}/test)
 add_dependencies(test_safety_cli p2pvs)
+# The whole chain on a bolt hole of the shipped flange (docs/parts.md): the right hole by the simulator's truth.
+p2pvs_add_test(test_part_chain SOURCES test_part_chain.cpp LIBS p2pvs_app TIMEOUT 300)
+if(TARGET p2pvs_parts)
+  add_dependencies(test_part_chain p2pvs_parts) # the shipped flange's mesh
+endif()

@@ -10,7 +10,9 @@
 #include <visp3/core/vpThetaUVector.h>
 
 #include "video/DepthPanel.h"
+#include "video/HoleOverlay.h"
 #include "video/ThreadCpuClock.h"
+#include <p2pvs/loop/D435HoleSensor.h>
 
 namespace p2pvs
 {
@@ -272,18 +274,35 @@ void FrameComposer::drawCamera(const VideoFrameInput &in)
   }
   m_lastScale = double(panel.cols) / cam->width;
   m_lastOverlay = {};
+  // A part's holes as the detector saw them in the frame shown: under the measured hole's crosses, drawn next.
+  const bool holes = in.detection && in.priors && in.depthCamera && cam == in.depthCamera;
+  if (holes)
+    drawHoleShapes(panel, *in.detection, *in.priors, intrinsicsOf(*cam), m_lastScale);
   if (r.detected) {
     m_feature.buildFrom(r.cMhMeasured);
     m_lastOverlay = m_feature.overlay(cam->intrinsics);
     drawFeatureOverlay(panel, m_lastOverlay, m_lastScale);
   }
   const double fs = std::clamp(panel.rows / 700.0, 0.32, 0.55);
-  caption(panel,
-          fmt("camera depth %.1f-%.1f m | white: measured hole | magenta: desired axis", m_depthNear, m_depthFar), fs);
-  if (!r.detected && m_showedInsertion)
+  if (holes)
+    caption(panel,
+            fmt("camera depth %.1f-%.1f m | white: measured hole, openings found | magenta: desired axis, target "
+                "predicted and its gate | grey: other holes",
+                m_depthNear, m_depthFar),
+            fs);
+  else
+    caption(panel,
+            fmt("camera depth %.1f-%.1f m | white: measured hole | magenta: desired axis", m_depthNear, m_depthFar),
+            fs);
+  const std::string lostNote = r.lost ? "HOLE LOST" : "no measurement";
+  if (holes && r.detected)
+    footnote(panel, holeOverlayCaption(*in.detection, *in.priors), fs, cv::Scalar(255, 255, 255));
+  else if (holes && !m_showedInsertion)
+    footnote(panel, lostNote + " | " + holeOverlayCaption(*in.detection, *in.priors), fs, cv::Scalar(80, 80, 255));
+  else if (!r.detected && m_showedInsertion)
     footnote(panel, "camera not used: the insertion runs on the arm's kinematics", fs, cv::Scalar(255, 255, 255));
   else if (!r.detected)
-    footnote(panel, r.lost ? "HOLE LOST" : "no measurement", 1.6 * fs, cv::Scalar(80, 80, 255), 2);
+    footnote(panel, lostNote, 1.6 * fs, cv::Scalar(80, 80, 255), 2);
 }
 
 void FrameComposer::drawStatus(const CycleRecord &r, const InsertionCycle *insertion)

@@ -12,6 +12,8 @@
 #include <p2pvs/sim/D435.h>
 #include <p2pvs/sim/OsmesaRenderer.h>
 #include <p2pvs/sim/SimulatedD435.h>
+#include <p2pvs/vision/HoleDetection.h>
+#include <p2pvs/vision/HolePriors.h>
 
 #include "video/DepthPanel.h"
 #include "video/InsertionView.h"
@@ -33,6 +35,8 @@ struct VideoFrameInput {
   const DepthImage *depth = nullptr;         //!< the loop's own D435 frame, if it has one (then it is shown as is)
   const CameraModel *depthCamera = nullptr;  //!< the camera of that frame
   const InsertionCycle *insertion = nullptr; //!< the insertion phase's cycle, when the run is in it
+  const HoleDetection *detection = nullptr;  //!< what the detector found in `depth` (with the part's priors only)
+  const HolePriors *priors = nullptr;        //!< the part's holes it was told then: drawn with it (drawHoleShapes)
 };
 
 //! Milliseconds of the composing thread's CPU time spent per stage, summed over the frames composed.

@@ -76,8 +76,8 @@ std::string holeOverlayCaption(const HoleDetection &d, const HolePriors &priors)
          std::to_string(inGate) + " in its gate)";
 }
 
-void drawHoleOverlay(cv::Mat &panel, const HoleDetection &d, const HolePriors &priors, const CameraIntrinsics &K,
-                     double scale)
+void drawHoleShapes(cv::Mat &panel, const HoleDetection &d, const HolePriors &priors, const CameraIntrinsics &K,
+                    double scale)
 {
   for (std::size_t i = 0; i < priors.holes.size(); ++i) {
     const HolePrior &p = priors.holes[i];
@@ -104,6 +104,12 @@ void drawHoleOverlay(cv::Mat &panel, const HoleDetection &d, const HolePriors &p
       }
     }
   }
+}
+
+void drawHoleOverlay(cv::Mat &panel, const HoleDetection &d, const HolePriors &priors, const CameraIntrinsics &K,
+                     double scale)
+{
+  drawHoleShapes(panel, d, priors, K, scale);
   const double fontScale = std::max(0.4, panel.cols / 1600.0);
   text(panel, holeOverlayCaption(d, priors), 0, fontScale);
   text(panel, "white: openings found (thick: returned); magenta: the target's predicted mouth, its gate's reach", 1,

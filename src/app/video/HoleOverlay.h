@@ -27,6 +27,10 @@ const cv::Scalar kOtherPriorOverlay(150, 150, 150); //!< the other declared hole
 void drawHoleOverlay(cv::Mat &panel, const HoleDetection &detection, const HolePriors &priors,
                      const CameraIntrinsics &intrinsics, double scale);
 
+//! drawHoleOverlay's circles and cross without its caption (the servo video writes its own lines on the panel).
+void drawHoleShapes(cv::Mat &panel, const HoleDetection &detection, const HolePriors &priors,
+                    const CameraIntrinsics &intrinsics, double scale);
+
 //! The caption drawHoleOverlay writes: "target bolt 3: found (2 openings in view, 1 in its gate)", "... ambiguous".
 std::string holeOverlayCaption(const HoleDetection &detection, const HolePriors &priors);
 

@@ -88,7 +88,7 @@ VideoRecorder::VideoRecorder(const VideoSettings &settings, const RunSpec &confi
 }
 
 void VideoRecorder::observe(const CycleRecord &r, const DepthImage *depth, const CameraModel *depthCamera,
-                            const InsertionCycle *insertion)
+                            const InsertionCycle *insertion, const HoleDetection *detection, const HolePriors *priors)
 {
   const long due = m_schedule.lastDue(r.t);
   if (due >= m_nextSample) {
@@ -101,6 +101,8 @@ void VideoRecorder::observe(const CycleRecord &r, const DepthImage *depth, const
     in.depth = depth;
     in.depthCamera = depthCamera;
     in.insertion = insertion;
+    in.detection = detection;
+    in.priors = priors;
     // Composed straight into the encoder's next buffer (recycled: no frame-sized allocation or copy per frame).
     cv::Mat frame = m_encoder->buffer();
     m_composer->compose(in, frame);

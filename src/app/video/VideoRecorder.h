@@ -64,10 +64,12 @@ public:
 
   /*!
     One control cycle; depth: the loop's own camera frame of this cycle, if it has one; insertion: the insertion
-    phase's cycle, if the run is in it (the frame then shows the close view, FrameComposer).
+    phase's cycle, if the run is in it (the frame then shows the close view, FrameComposer); detection and priors:
+    what the detector found in that frame and the part's holes it was told (with `fixture:`), drawn on the panel.
   */
   void observe(const CycleRecord &record, const DepthImage *depth = nullptr, const CameraModel *depthCamera = nullptr,
-               const InsertionCycle *insertion = nullptr);
+               const InsertionCycle *insertion = nullptr, const HoleDetection *detection = nullptr,
+               const HolePriors *priors = nullptr);
   //! Closes the file (frames still waiting past the run's end are dropped, see FrameSchedule) and reports.
   VideoStats finish();
 

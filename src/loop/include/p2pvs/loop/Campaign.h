@@ -75,6 +75,13 @@ struct CampaignRow {
   double finalAxisDeg = 0;          //!< deg, its true axis error at the end (ServoSummary's)
   //! The run's drawn camera mount error, with campaign.mount_error.
   std::optional<MountErrorDraw> mount;
+  //! The run's drawn error of the part's believed pose (FixtureSpec::error), with campaign.fixture_error_mm/_deg.
+  std::optional<vpHomogeneousMatrix> fixtureError;
+  //! The declared hole whose mouth is nearest the tool's final true axis (declaredHoleNearestAxis); -1: no run.
+  int alignedHole = -1;             // not in runs.csv (its name is): -1 when read back
+  std::string alignedHoleName;      //!< its name (the part's, or "hole N")
+  double alignedHoleDistanceMm = 0; //!< mm, that mouth's distance from the tool's final axis
+  bool wrongHole = false;           //!< that hole is not the target: the run aligned with another hole
 };
 
 /*!

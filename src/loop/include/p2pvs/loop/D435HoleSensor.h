@@ -83,6 +83,8 @@ public:
   const D435Capture &lastCapture() const { return m_capture; }
   //! What the detector found in the last frame.
   const HoleDetection &lastDetection() const { return m_detection; }
+  //! The priors the detector was told at the last frame; empty without setPriors.
+  const std::optional<HolePriors> &lastPriors() const { return m_lastPriors; }
   //! The rendered camera's model (intrinsics, image size).
   const CameraModel &camera() const { return m_camera; }
   //! Frames rendered and searched so far.
@@ -111,6 +113,7 @@ private:
   D435Coverage m_coverage = D435Coverage::SearchWindow;
   bool m_refineWholeFrame = false;
   std::optional<PartPriorSource> m_priors;
+  std::optional<HolePriors> m_lastPriors;
   std::function<vpHomogeneousMatrix()> m_believedWMc;
 };
 

@@ -59,6 +59,18 @@ std::vector<vpHomogeneousMatrix> declaredHolePoses(const Scene &scene);
 std::size_t nearestDeclaredHole(const Scene &scene, const vpTranslationVector &wP);
 
 /*!
+  The declared hole whose mouth is nearest the line of the tool's axis z_t (through the origin of wMt): which hole a
+  tool is aligned with, by the truth; its distance (m) in `distance` when given.
+*/
+std::size_t declaredHoleNearestAxis(const Scene &scene, const vpHomogeneousMatrix &wMt, double *distance = nullptr);
+
+//! The index of the scene's target among declaredHolePoses: the part's target, or the wall's hole nearest wMhTarget.
+std::size_t declaredTarget(const Scene &scene, const vpHomogeneousMatrix &wMhTarget);
+
+//! The name of declared hole `i`: the part's, or "hole N" (from 1) on the wall.
+std::string declaredHoleName(const Scene &scene, std::size_t i);
+
+/*!
   The priors seen from a camera believed at wMc: each hole's predicted pose, and the bound
   \f[ B_i = T + 2 \sin(R/2)\, |\rho_i| \f]
   of a part whose believed origin is within T of the truth and its rotation within R, rho_i the hole's mouth in the

@@ -16,6 +16,7 @@
 #include <p2pvs/sim/Kr120Params.h>
 #include <p2pvs/sim/Robot.h>
 #include <p2pvs/sim/Scene.h>
+#include <p2pvs/vision/HoleDetection.h>
 #include <p2pvs/vision/HoleDetectorParams.h>
 
 #include "RigError.h"
@@ -31,6 +32,9 @@ namespace p2pvs
 struct DepthView {
   const DepthImage *depth = nullptr;   //!< the frame, owned by the sensor, overwritten at its next frame
   const CameraModel *camera = nullptr; //!< the camera that rendered it, owned by the sensor
+  //! What the detector found in that frame, owned by the sensor; with priors (`fixture:`) only, else null.
+  const HoleDetection *detection = nullptr;
+  const HolePriors *priors = nullptr; //!< the priors it was told then, owned by the sensor; null without
 };
 
 //! What a rendered camera counted over a run (for benches and summaries).

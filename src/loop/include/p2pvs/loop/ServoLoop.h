@@ -65,6 +65,7 @@ struct ServoSummary {
   unsigned int limitViolations = 0;          //!< cycles whose command was over a speed (or, capped, acceleration) limit
   std::string status = "ok";                 //!< "ok", or why the run ended early
   SafetyReport safety;                       //!< the safety envelope over the run (docs/safety.md)
+  vpHomogeneousMatrix finalWMt;              //!< the tool's true pose in the world at the end (not in summary.json)
 };
 
 //! The true alignment of the tool against the hole, from the poses: lateral and depth errors (m), axis angle (rad).

@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The whole chain (the Simbody KR120, the rendered D435, the fused filter, the acceleration policy) on a bolt hole of
+// the shipped flange, the part believed a few millimetres off: judged by the simulator's truth, the tool ends on the
+// right hole of eight alike, within 0.1 mm and 0.05 deg, and under 0.1 mm within 1.5x its time-optimal bound.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include <visp3/core/vpThetaUVector.h>
+
+#include <p2pvs/config/ServoConfig.h>
+#include <p2pvs/loop/PartPriors.h>
+#include <p2pvs/loop/Rig.h>
+#include <p2pvs/loop/ServoLoop.h>
+
+namespace
+{
+
+namespace fs = std::filesystem;
+
+/*!
+  No policy under the caps takes the tool from its start to its goal faster than this (docs/policies.md): the
+  straight line at v_max after a ramp at a_max and the ramp down, for the translation to within `tolerance`, and the
+  same for the rotation with w_max and alpha_max; the longer of the two.
+*/
+double timeOptimalBound(const p2pvs::RunSpec &c, double tolerance)
+{
+  const p2pvs::AccelerationPolicySpec &a = std::get<p2pvs::AccelerationPolicySpec>(c.policy);
+  const vpHomogeneousMatrix wMt0 = p2pvs::initialWMt(c), wMt1 = c.wMh * c.desiredCMh.inverse() * c.cMt;
+  const double travel = (wMt1.getTranslationVector() - wMt0.getTranslationVector()).frobeniusNorm();
+  const double turn = vpThetaUVector((wMt0.inverse() * wMt1).getRotationMatrix()).getTheta();
+  return std::max(std::max(0.0, travel - tolerance) / c.vMax + c.vMax / a.aMax, turn / c.wMax + c.wMax / a.alphaMax);
+}
+
+void replaceOnce(std::string &s, const std::string &from, const std::string &to)
+{
+  const std::size_t at = s.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  s.replace(at, from.size(), to);
+}
+
+//! config/parts/flange_chain.yaml with `target` the target, written where its relative paths still hold.
+std::string chainConfigFor(const std::string &target)
+{
+  std::ifstream in("config/parts/flange_chain.yaml");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  std::string text = buf.str();
+  const fs::path parts = fs::absolute("config/parts");
+  replaceOnce(text, "mesh: flange.stl", "mesh: " + (parts / "flange.stl").string());
+  replaceOnce(text, "config: ../kr120r2500pro.yaml", "config: " + (parts / ".." / "kr120r2500pro.yaml").string());
+  replaceOnce(text, "target: bolt1", "target: " + target);
+  const fs::path dir = fs::temp_directory_path() / ("p2pvs_part_chain_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path path = dir / ("flange_chain_" + target + ".yaml");
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+std::optional<double> convergedAt(const p2pvs::ServoSummary &s, double tolerance)
+{
+  for (const auto &[tol, t] : s.tConvergedAt)
+    if (std::abs(tol - tolerance) < 1e-12)
+      return t;
+  return std::nullopt;
+}
+
+} // namespace
+
+TEST(PartChain, OnABoltOfTheFlangeTheToolEndsOnThatHoleWithinATenthOfAMillimetreAndWithinItsBound)
+{
+  // Not the config's own target: the one named is the one reached, of eight alike.
+  const std::string target = "bolt3";
+  p2pvs::RunSpec c = p2pvs::loadRunSpecFile(chainConfigFor(target));
+  ASSERT_TRUE(c.scene.part);
+  ASSERT_TRUE(c.fixture.priors);
+  const std::size_t t = c.scene.part->target;
+  ASSERT_EQ(c.scene.part->holes[t].name, target);
+  // The believed part is off (the config's fixture), well inside the bound, by more than the servo's tolerance.
+  ASSERT_GT(c.fixture.error.getTranslationVector().frobeniusNorm(), 1e-3);
+  const double bound = timeOptimalBound(c, 1e-4);
+  c.duration = c.startDelay + 1.5 * bound + 2.0; // 0.1 mm held for two seconds past 1.5x the bound
+  p2pvs::Rig rig = p2pvs::makeRig(c);
+  p2pvs::ServoLoop loop(c, *rig.robot, *rig.sensor);
+  const p2pvs::ServoSummary s = loop.run();
+  EXPECT_EQ(s.status, "ok");
+  // Which hole the tool's axis ends on, by the truth: the mouth nearest the line of z_t.
+  double across = 0;
+  const std::size_t aligned = p2pvs::declaredHoleNearestAxis(c.scene, s.finalWMt, &across);
+  EXPECT_EQ(c.scene.part->holes[aligned].name, target);
+  EXPECT_LE(across, 1e-4);
+  EXPECT_LE(s.finalLateralMm, 0.1);
+  EXPECT_LE(s.finalAxisDeg, 0.05);
+  const std::optional<double> t01 = convergedAt(s, 1e-4);
+  ASSERT_TRUE(t01) << "final max|e| " << s.finalErrorMax << " m";
+  EXPECT_LE(*t01, 1.5 * bound) << "bound " << bound << " s";
+  std::cout << target << ": lateral " << s.finalLateralMm << " mm, axis " << s.finalAxisDeg << " deg, 0.1 mm at "
+            << *t01 << " s, bound " << bound << " s (" << *t01 / bound << "x)\n";
+}
