@@ -7,11 +7,14 @@
 //
 //   sweep_hole_priors [--part flange|plate | --config PART.yaml] [--frames N] [--min-fraction f] [--max-fraction f]
 //                     [--seed s] [--bound actual|max] [--window k] [--csv file] [--overlay DIR]
+//                     [--bore-min-points n]
 //
 // --part: the analytic stand-ins on the renderer's wall (test/vision/support/PartLayouts.h); --config: a part from CAD
 // with its declared holes (a render config with scene.part, e.g. config/parts/flange.yaml). --window: the detector's
 // search window (HoleDetectorParams::searchWindowDiameters, centred on the target's prediction; 0, the default: the
-// whole frame).
+// whole frame). --bore-min-points: HoleDetectorParams::boreMinPoints (the bore's cylinder is fitted on at least
+// that many points, half of them on its side; default the detector's). A part with one hole (the bosses) has no
+// neighbour: its fraction is of 10 mm.
 //
 // Prints one line per target and the totals; --csv writes one row per frame; --overlay writes, for each target, its
 // first frame and its first frame of each other verdict as depth panels with the openings and the priors drawn
@@ -50,7 +53,7 @@ namespace
       stderr,
       "sweep_hole_priors: %s\nusage: sweep_hole_priors [--part flange|plate | --config PART.yaml] [--frames N] "
       "[--min-fraction f] [--max-fraction f] [--seed s] [--bound actual|max] [--window k] [--csv file] "
-      "[--overlay DIR]\n",
+      "[--overlay DIR] [--bore-min-points n]\n",
       why);
   std::exit(2);
 }
@@ -88,6 +91,7 @@ int main(int argc, char **argv)
 {
   std::string part = "flange", csvPath, bound = "actual", overlayDir, config;
   double window = 0;
+  int boreMinPoints = HoleDetectorParams{}.boreMinPoints;
   int frames = 100;
   double minFraction = 0, maxFraction = 0.4;
   unsigned seed = 1;
@@ -116,6 +120,8 @@ int main(int argc, char **argv)
       config = v;
     else if (a == "--window")
       window = std::atof(v);
+    else if (a == "--bore-min-points")
+      boreMinPoints = std::atoi(v);
     else
       usage(("unknown option " + a).c_str());
   }
@@ -161,7 +167,8 @@ int main(int argc, char **argv)
   if (!csvPath.empty() && !csv)
     usage(("cannot write " + csvPath).c_str());
   if (csv)
-    std::fprintf(csv, "part,target,frame,d,theta_deg,phi_deg,fraction,verdict,centre_mm,axis_deg,reason\n");
+    std::fprintf(csv, "part,target,frame,d,theta_deg,phi_deg,fraction,verdict,centre_mm,axis_deg,reason,bore_fitted,"
+                      "axis_from_bore,bore_note\n");
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> distance(0.35, 0.6), angle(-20, 20), turn(-M_PI, M_PI),
       fraction(minFraction, maxFraction);
@@ -187,6 +194,7 @@ int main(int argc, char **argv)
       const vpHomogeneousMatrix error(f * D * std::cos(a), f * D * std::sin(a), 0, 0, 0, 0);
       HoleDetectorParams params;
       params.searchWindowDiameters = window;
+      params.boreMinPoints = boreMinPoints;
       const double told = (bound == "max" ? maxFraction : f) * D;
       if (source) {
         // The loop's own priors (PartPriors.cpp): each declared hole's frame, its axis tilted or not.
@@ -245,11 +253,14 @@ int main(int argc, char **argv)
       }
       if (csv) {
         std::string reason = det.reason;
-        for (char &ch : reason)
-          if (ch == ',' || ch == '"')
-            ch = ';';
-        std::fprintf(csv, "%s,%zu,%d,%.4f,%.2f,%.2f,%.3f,%s,%.4f,%.4f,%s\n", part.c_str(), target, k, d, theta, phi, f,
-                     verdict.c_str(), centreMm, axisDeg, reason.c_str());
+        std::string note = det.boreNote;
+        for (std::string *text : {&reason, &note})
+          for (char &ch : *text)
+            if (ch == ',' || ch == '"')
+              ch = ';';
+        std::fprintf(csv, "%s,%zu,%d,%.4f,%.2f,%.2f,%.3f,%s,%.4f,%.4f,%s,%d,%d,%s\n", part.c_str(), target, k, d, theta,
+                     phi, f, verdict.c_str(), centreMm, axisDeg, reason.c_str(), int(det.boreFitted),
+                     int(det.axisFromBore), note.c_str());
       }
     }
     print(layout[target].name.c_str(), c);

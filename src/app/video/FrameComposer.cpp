@@ -284,19 +284,16 @@ void FrameComposer::drawCamera(const VideoFrameInput &in)
     drawFeatureOverlay(panel, m_lastOverlay, m_lastScale);
   }
   const double fs = std::clamp(panel.rows / 700.0, 0.32, 0.55);
-  if (holes)
-    caption(panel,
-            fmt("camera depth %.1f-%.1f m | white: measured hole, openings found | magenta: desired axis, target "
-                "predicted and its gate | grey: other holes",
-                m_depthNear, m_depthFar),
-            fs);
-  else
-    caption(panel,
-            fmt("camera depth %.1f-%.1f m | white: measured hole | magenta: desired axis", m_depthNear, m_depthFar),
-            fs);
+  // The panel's width holds one short caption: the overlay's own legend goes to its footnote.
+  caption(panel,
+          fmt(holes ? "camera depth %.1f-%.1f m | white: hole, openings | magenta: desired, target"
+                    : "camera depth %.1f-%.1f m | white: measured hole | magenta: desired axis",
+              m_depthNear, m_depthFar),
+          fs);
   const std::string lostNote = r.lost ? "HOLE LOST" : "no measurement";
   if (holes && r.detected)
-    footnote(panel, holeOverlayCaption(*in.detection, *in.priors), fs, cv::Scalar(255, 255, 255));
+    footnote(panel, holeOverlayCaption(*in.detection, *in.priors) + " | grey: other holes", fs,
+             cv::Scalar(255, 255, 255));
   else if (holes && !m_showedInsertion)
     footnote(panel, lostNote + " | " + holeOverlayCaption(*in.detection, *in.priors), fs, cv::Scalar(80, 80, 255));
   else if (!r.detected && m_showedInsertion)
