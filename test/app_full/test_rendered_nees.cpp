@@ -109,9 +109,12 @@ ApproachNees approachNees(const p2pvs::D435Settings &settings, bool print)
       continue;
     const p2pvs::test::Nees n = p2pvs::test::detectionNees(det, cMh);
     if (print)
-      std::printf("  view %2d at %.3f m: NEES %7.2f (position %6.2f, axis %6.2f), error %.3f mm\n", k,
-                  cMh.getTranslationVector().frobeniusNorm(), n.all, n.position, n.axis,
-                  1e3 * (det.cMh.getTranslationVector() - cMh.getTranslationVector()).frobeniusNorm());
+      std::printf("  view %2d at %.3f m: NEES %7.2f (position %6.2f, axis %6.2f), error %.3f mm; rim %d points, %d on "
+                  "the circle (rms %.2f mm), radius %.2f mm, axis from bore %d%s%s\n",
+                  k, cMh.getTranslationVector().frobeniusNorm(), n.all, n.position, n.axis,
+                  1e3 * (det.cMh.getTranslationVector() - cMh.getTranslationVector()).frobeniusNorm(), det.rimPoints,
+                  det.circleInliers, 1e3 * det.circleRms, 1e3 * det.radius, det.axisFromBore,
+                  det.boreNote.empty() ? "" : ": ", det.boreNote.c_str());
     r.sums.add(n);
     r.beyond += n.all > p2pvs::kNees95Of5;
     r.worst = std::max(r.worst, n.all);
@@ -153,4 +156,20 @@ TEST(RenderedNees, AlongTheApproachWithFlyingPixelsAndFatteningTheCovarianceGrow
   const ApproachNees r = approachNees(s, std::getenv("P2PVS_PRINT_VIEWS") != nullptr);
   ASSERT_GE(r.sums.frames, 57);
   expectConsistent(r, "approach, flying 10%, fattening 1 px");
+}
+
+// The break map's camera (docs/breakmap.md): fattening 1 px, flying pixels 10%, the D4's 1/32 px disparity step and
+// Nguyen's incidence term, along the approach.
+TEST(RenderedNees, AlongTheApproachWithTheBreakMapsArtefactsTheCovarianceIsHonest)
+{
+  const p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
+  p2pvs::D435Settings s = p2pvs::d435Of(c)->d435.settings;
+  s.flyingFraction = 0.1;
+  s.edgeSmearing = true;
+  s.smearRadius = 1;
+  s.disparityStep = 1.0 / 32;
+  s.angleNoise = p2pvs::AngleNoise::Nguyen;
+  const ApproachNees r = approachNees(s, std::getenv("P2PVS_PRINT_VIEWS") != nullptr);
+  ASSERT_GE(r.sums.frames, 57);
+  expectConsistent(r, "approach, the break map's artefacts");
 }
