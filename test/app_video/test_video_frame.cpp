@@ -17,6 +17,7 @@
 
 #include "video/DepthPanel.h"
 #include "video/FrameComposer.h"
+#include "video/HoleOverlay.h"
 #include "video/OutsideView.h"
 #include "video/RobotDrawing.h"
 #include "video/VideoRecorder.h"
@@ -60,7 +61,8 @@ struct Composed {
 };
 
 Composed composeOne(const RunSpec &c, const CycleRecord &r, const DepthImage *depth = nullptr,
-                    const CameraModel *depthCamera = nullptr)
+                    const CameraModel *depthCamera = nullptr, const HoleDetection *detection = nullptr,
+                    const HolePriors *priors = nullptr)
 {
   const Rig rig = makeRig(c);
   const Scene scene = videoScene(c, rig);
@@ -72,6 +74,8 @@ Composed composeOne(const RunSpec &c, const CycleRecord &r, const DepthImage *de
   in.wMc = c.wMh * r.cMhTrue.inverse();
   in.depth = depth;
   in.depthCamera = depthCamera;
+  in.detection = detection;
+  in.priors = priors;
   const cv::Mat frame = composer.compose(in).clone();
   return {frame, composer.layout(), composer.lastOverlay(), composer.lastOverlayScale(), composer.panelCamera()};
 }
@@ -458,4 +462,55 @@ TEST(VideoFrame, AWindowedD435FrameIsCompletedAsTheWholeFrameShowsIt)
   EXPECT_LT(far, compared / 1000);
   // The left band and the edges of the invalid regions may move by a pixel of the panel.
   EXPECT_LT(validity, outside / 100);
+}
+
+// A part's holes on the depth panel (docs/parts.md): the target's predicted mouth drawn as its circle, projected from
+// the prior's pose through the camera, where the panel shows that pixel; nothing of it without priors.
+TEST(VideoFrame, TheTargetsPredictedMouthIsDrawnWhereThePriorProjects)
+{
+  const RunSpec c = loadRunSpecFile("config/paper_experiment.yaml");
+  const CameraModel cam = d435Camera();
+  DepthImage depth;
+  depth.width = cam.width;
+  depth.height = cam.height;
+  depth.mm.assign(size_t(cam.width) * cam.height, 700);
+  HolePriors priors;
+  HolePrior target, other;
+  target.cMh = vpHomogeneousMatrix(0.05, 0.02, 0.7, 0, 0, 0);
+  target.diameter = 0.05;
+  target.name = "target";
+  other.cMh = vpHomogeneousMatrix(-0.1, 0.02, 0.7, 0, 0, 0);
+  other.diameter = 0.05;
+  other.name = "other";
+  priors.holes = {target, other};
+  priors.target = 0;
+  HoleDetection none; // nothing found: only the priors are drawn
+  none.failure = HoleDetectionFailure::NoHoleSizedOpening;
+  const CycleRecord r = recordAt(c, c.initialCMh, false);
+  const Composed with = composeOne(c, r, &depth, &cam, &none, &priors);
+  const Composed without = composeOne(c, r, &depth, &cam);
+  const double s = double(with.layout.camera.width) / cam.width;
+  const vpCameraParameters &K = cam.intrinsics;
+  const cv::Point2d centre =
+      cv::Point2d(with.layout.camera.tl()) + cv::Point2d((K.get_px() * 0.05 / 0.7 + K.get_u0() + 0.5) * s - 0.5,
+                                                         (K.get_py() * 0.02 / 0.7 + K.get_v0() + 0.5) * s - 0.5);
+  const double radius = K.get_px() * 0.025 / 0.7 * s;
+  // Anti-aliased over the depth's colour: some pixel within one of where the circle passes has the overlay's hue
+  // (blue and red strong, green none), which no colour of the depth's turbo map has.
+  auto magentaNear = [](const cv::Mat &m, const cv::Point2d &p) {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const cv::Vec3b px = pixel(m, p + cv::Point2d(dx, dy));
+        if (px[0] > 150 && px[2] > 150 && px[1] < 40 && std::abs(int(px[0]) - int(px[2])) < 30)
+          return true;
+      }
+    return false;
+  };
+  for (const cv::Point2d dir : {cv::Point2d(1, 0), cv::Point2d(-1, 0), cv::Point2d(0, 1), cv::Point2d(0, -1)}) {
+    const cv::Point2d q = centre + radius * dir;
+    EXPECT_TRUE(magentaNear(with.frame, q)) << q << ": " << pixel(with.frame, q);
+    EXPECT_FALSE(magentaNear(without.frame, q)) << q;
+  }
+  // Its centre is the depth's colour, not the ring's.
+  EXPECT_FALSE(magentaNear(with.frame, centre));
 }
