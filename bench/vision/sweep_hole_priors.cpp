@@ -7,11 +7,14 @@
 //
 //   sweep_hole_priors [--part flange|plate | --config PART.yaml] [--frames N] [--min-fraction f] [--max-fraction f]
 //                     [--seed s] [--bound actual|max] [--window k] [--csv file] [--overlay DIR]
+//                     [--bore-min-points n]
 //
 // --part: the analytic stand-ins on the renderer's wall (test/vision/support/PartLayouts.h); --config: a part from CAD
 // with its declared holes (a render config with scene.part, e.g. config/parts/flange.yaml). --window: the detector's
 // search window (HoleDetectorParams::searchWindowDiameters, centred on the target's prediction; 0, the default: the
-// whole frame).
+// whole frame). --bore-min-points: HoleDetectorParams::boreMinPoints (the bore's cylinder is fitted on at least
+// that many points, half of them on its side; default the detector's). A part with one hole (the bosses) has no
+// neighbour: its fraction is of 10 mm.
 //
 // Prints one line per target and the totals; --csv writes one row per frame; --overlay writes, for each target, its
 // first frame and its first frame of each other verdict as depth panels with the openings and the priors drawn
@@ -21,6 +24,7 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -49,19 +53,21 @@ namespace
       stderr,
       "sweep_hole_priors: %s\nusage: sweep_hole_priors [--part flange|plate | --config PART.yaml] [--frames N] "
       "[--min-fraction f] [--max-fraction f] [--seed s] [--bound actual|max] [--window k] [--csv file] "
-      "[--overlay DIR]\n",
+      "[--overlay DIR] [--bore-min-points n]\n",
       why);
   std::exit(2);
 }
 
 struct Counts {
   int frames = 0, right = 0, withinTargets = 0, wrong = 0, ambiguous = 0, notInGate = 0, notFound = 0;
+  int axisWithin2 = 0; //!< right, with the axis within 2 deg (the bore-fitted axis of the boss, docs/parts.md)
   double worstCentreMm = 0, worstAxisDeg = 0;
   void add(const Counts &o)
   {
     frames += o.frames;
     right += o.right;
     withinTargets += o.withinTargets;
+    axisWithin2 += o.axisWithin2;
     wrong += o.wrong;
     ambiguous += o.ambiguous;
     notInGate += o.notInGate;
@@ -73,10 +79,10 @@ struct Counts {
 
 void print(const char *what, const Counts &c)
 {
-  std::printf("%-10s %5d frames: right %5d (within 1 mm and 0.5 deg %5d), wrong %d, ambiguous %4d, not in gate %4d, "
-              "not found %4d; worst right %.2f mm %.3f deg\n",
-              what, c.frames, c.right, c.withinTargets, c.wrong, c.ambiguous, c.notInGate, c.notFound, c.worstCentreMm,
-              c.worstAxisDeg);
+  std::printf("%-10s %5d frames: right %5d (within 1 mm and 0.5 deg %5d; axis within 2 deg %5d), wrong %d, ambiguous "
+              "%4d, not in gate %4d, not found %4d; worst right %.2f mm %.3f deg\n",
+              what, c.frames, c.right, c.withinTargets, c.axisWithin2, c.wrong, c.ambiguous, c.notInGate, c.notFound,
+              c.worstCentreMm, c.worstAxisDeg);
 }
 
 } // namespace
@@ -85,6 +91,7 @@ int main(int argc, char **argv)
 {
   std::string part = "flange", csvPath, bound = "actual", overlayDir, config;
   double window = 0;
+  int boreMinPoints = HoleDetectorParams{}.boreMinPoints;
   int frames = 100;
   double minFraction = 0, maxFraction = 0.4;
   unsigned seed = 1;
@@ -113,6 +120,8 @@ int main(int argc, char **argv)
       config = v;
     else if (a == "--window")
       window = std::atof(v);
+    else if (a == "--bore-min-points")
+      boreMinPoints = std::atoi(v);
     else
       usage(("unknown option " + a).c_str());
   }
@@ -125,6 +134,7 @@ int main(int argc, char **argv)
   // The part: its scene, its declared holes (true world poses) and the source the priors are built from.
   Scene scene;
   std::vector<LayoutHole> layout;
+  std::optional<PartPriorSource> source; // a part from CAD: its declared hole frames (a tilted bore's too)
   vpHomogeneousMatrix wMp;
   if (config.empty()) {
     layout = part == "flange" ? flangeLayout() : plateLayout();
@@ -141,6 +151,7 @@ int main(int argc, char **argv)
     wMp = scene.part->wMp;
     for (const PartHole &h : scene.part->holes)
       layout.push_back({h.pMh[0][3], h.pMh[1][3], h.diameter, h.name});
+    source = partPriorSource(scene, scene.part->wMh(scene.part->target), FixtureSpec{});
     part = std::filesystem::path(config).stem().string();
   }
   if (!(window >= 0))
@@ -156,7 +167,8 @@ int main(int argc, char **argv)
   if (!csvPath.empty() && !csv)
     usage(("cannot write " + csvPath).c_str());
   if (csv)
-    std::fprintf(csv, "part,target,frame,d,theta_deg,phi_deg,fraction,verdict,centre_mm,axis_deg,reason\n");
+    std::fprintf(csv, "part,target,frame,d,theta_deg,phi_deg,fraction,verdict,centre_mm,axis_deg,reason,bore_fitted,"
+                      "axis_from_bore,bore_note\n");
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> distance(0.35, 0.6), angle(-20, 20), turn(-M_PI, M_PI),
       fraction(minFraction, maxFraction);
@@ -164,7 +176,9 @@ int main(int argc, char **argv)
   Counts total;
   double ms = 0;
   for (std::size_t target = 0; target < layout.size(); ++target) {
-    const double D = nearestNeighbour(layout, target);
+    // A part of one hole (the bosses) has no neighbour: its fraction is of kLoneHoleScale.
+    constexpr double kLoneHoleScale = 0.01;
+    const double D = layout.size() > 1 ? nearestNeighbour(layout, target) : kLoneHoleScale;
     Counts c;
     int k = 0;
     std::map<std::string, bool> drawn; // the verdicts of this target already written as overlays
@@ -180,7 +194,18 @@ int main(int argc, char **argv)
       const vpHomogeneousMatrix error(f * D * std::cos(a), f * D * std::sin(a), 0, 0, 0, 0);
       HoleDetectorParams params;
       params.searchWindowDiameters = window;
-      params.priors = layoutPriors(layout, target, wMp, error, wMc, (bound == "max" ? maxFraction : f) * D, 0);
+      params.boreMinPoints = boreMinPoints;
+      const double told = (bound == "max" ? maxFraction : f) * D;
+      if (source) {
+        // The loop's own priors (PartPriors.cpp): each declared hole's frame, its axis tilted or not.
+        PartPriorSource s = *source;
+        s.target = target;
+        s.believedWMp = wMp * error;
+        s.toleranceTranslation = told;
+        params.priors = holePriorsAt(s, wMc);
+      } else {
+        params.priors = layoutPriors(layout, target, wMp, error, wMc, told, 0);
+      }
       detector.setParams(params);
       const D435Capture shot = camera.capture(wMc, false);
       const HoleDetection det = detector.detect(shot.depth.mm, K);
@@ -196,6 +221,7 @@ int main(int argc, char **argv)
         if (right) {
           ++c.right;
           c.withinTargets += centreMm <= 1.0 && axisDeg <= 0.5;
+          c.axisWithin2 += axisDeg <= 2.0;
           c.worstCentreMm = std::max(c.worstCentreMm, centreMm);
           c.worstAxisDeg = std::max(c.worstAxisDeg, axisDeg);
         } else {
@@ -227,11 +253,14 @@ int main(int argc, char **argv)
       }
       if (csv) {
         std::string reason = det.reason;
-        for (char &ch : reason)
-          if (ch == ',' || ch == '"')
-            ch = ';';
-        std::fprintf(csv, "%s,%zu,%d,%.4f,%.2f,%.2f,%.3f,%s,%.4f,%.4f,%s\n", part.c_str(), target, k, d, theta, phi, f,
-                     verdict.c_str(), centreMm, axisDeg, reason.c_str());
+        std::string note = det.boreNote;
+        for (std::string *text : {&reason, &note})
+          for (char &ch : *text)
+            if (ch == ',' || ch == '"')
+              ch = ';';
+        std::fprintf(csv, "%s,%zu,%d,%.4f,%.2f,%.2f,%.3f,%s,%.4f,%.4f,%s,%d,%d,%s\n", part.c_str(), target, k, d, theta,
+                     phi, f, verdict.c_str(), centreMm, axisDeg, reason.c_str(), int(det.boreFitted),
+                     int(det.axisFromBore), note.c_str());
       }
     }
     print(layout[target].name.c_str(), c);
