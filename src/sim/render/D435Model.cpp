@@ -358,41 +358,41 @@ constexpr std::uint8_t kShadowed = 1, kInBand = 2;
   the matching window there too) and has no depth (0) otherwise; a pixel of the band has none.
 */
 void smear(const float *in, unsigned int W, unsigned int H, const ImageWindow &w, int radius, float jump,
-           const std::uint8_t *unmatched, unsigned int maskU0, unsigned int maskTop, std::size_t maskStride,
-           std::vector<float> &rowMin, std::vector<float> &out)
+           const std::uint8_t *unmatched, const float *sources, unsigned int maskU0, unsigned int maskTop,
+           std::size_t maskStride, std::vector<float> &rowMin, std::vector<float> &out)
 {
   const float inf = std::numeric_limits<float>::infinity();
   const unsigned int r = static_cast<unsigned int>(radius);
   const unsigned int top = w.v0 > r ? w.v0 - r : 0, bottom = std::min(H, w.v1() + r);
   rowMin.resize(static_cast<size_t>(bottom - top) * w.width);
   out.resize(static_cast<size_t>(w.width) * w.height);
-  const auto flags = [&](unsigned int v, unsigned int u) -> std::uint8_t {
-    return unmatched ? unmatched[(v - maskTop) * maskStride + (u - maskU0)] : std::uint8_t{0};
-  };
   for (unsigned int v = top; v < bottom; ++v) {
-    const float *row = in + static_cast<size_t>(v) * W;
+    // With a mask, the nearest surfaces come from sources (the ideal depth, 0 where there is no match).
+    const float *row = unmatched ? sources + (v - maskTop) * maskStride : in + static_cast<size_t>(v) * W;
+    const unsigned int off = unmatched ? maskU0 : 0;
     float *m = rowMin.data() + static_cast<size_t>(v - top) * w.width;
     for (unsigned int u = w.u0; u < w.u1(); ++u) {
       const unsigned int a = u > r ? u - r : 0, b = std::min(W, u + r + 1);
       float nearest = inf;
-      for (unsigned int uu = a; uu < b; ++uu)
-        nearest = std::min(nearest, row[uu] > 0 && flags(v, uu) == 0 ? row[uu] : inf);
+      for (unsigned int uu = a - off; uu < b - off; ++uu)
+        nearest = std::min(nearest, row[uu] > 0 ? row[uu] : inf);
       m[u - w.u0] = nearest;
     }
   }
   for (unsigned int v = w.v0; v < w.v1(); ++v) {
     const unsigned int a = v > r ? v - r : 0, b = std::min(H, v + r + 1);
     const float *row = in + static_cast<size_t>(v) * W + w.u0;
+    const std::uint8_t *f = unmatched ? unmatched + (v - maskTop) * maskStride + (w.u0 - maskU0) : nullptr;
     float *o = out.data() + static_cast<size_t>(v - w.v0) * w.width;
     for (unsigned int k = 0; k < w.width; ++k) {
       float nearest = inf;
       for (unsigned int vv = a; vv < b; ++vv)
         nearest = std::min(nearest, rowMin[static_cast<size_t>(vv - top) * w.width + k]);
       const float z = row[k];
-      const std::uint8_t f = flags(v, w.u0 + k);
-      if (f & kInBand)
+      const std::uint8_t flag = f ? f[k] : std::uint8_t{0};
+      if (flag & kInBand)
         o[k] = 0.0f;
-      else if (f & kShadowed)
+      else if (flag & kShadowed)
         o[k] = nearest < inf && nearest < z - jump ? nearest : 0.0f;
       else
         o[k] = nearest < inf && (z == 0 || nearest < z - jump) ? nearest : z;
@@ -588,6 +588,9 @@ void D435Model::apply(const IdealFrame &ideal, const ImageWindow &asked, DepthIm
         m_shadowed.resize(4 * static_cast<size_t>(n2));
       }
       m_unmatched.resize(static_cast<size_t>(bottom - top) * stride);
+      // The smear's sources: m_surface's storage, which the surface layers fill only after smear() is done.
+      std::vector<float> &sources = m_surface;
+      sources.resize(m_unmatched.size());
       for (unsigned int v0 = top; v0 < bottom; v0 += 4) {
         const double *uRight[4];
         std::uint8_t *shadowed[4];
@@ -600,15 +603,19 @@ void D435Model::apply(const IdealFrame &ideal, const ImageWindow &asked, DepthIm
         shadowScan(uRight, n2, shadowed);
         for (unsigned int i = 0; i < 4 && v0 + i < bottom; ++i) {
           std::uint8_t *f = m_unmatched.data() + static_cast<size_t>(v0 + i - top) * stride;
-          for (unsigned int j = 0; j < stride; ++j)
+          float *src = sources.data() + static_cast<size_t>(v0 + i - top) * stride;
+          const float *z = ideal.depth.data() + static_cast<size_t>(v0 + i) * W + a0;
+          for (unsigned int j = 0; j < stride; ++j) {
             f[j] = static_cast<std::uint8_t>((s.stereoShadow && shadowed[i][j] ? kShadowed : 0) |
                                              (s.leftBand && uRight[i][j] < -0.5 ? kInBand : 0));
+            src[j] = f[j] == 0 ? z[j] : 0.0f;
+          }
         }
       }
       m.leftBand = m.stereoShadow = false; // applied by smear()
     }
     smear(ideal.depth.data(), W, H, w, s.smearRadius, static_cast<float>(s.smearJump),
-          unmatchedFirst ? m_unmatched.data() : nullptr, a0, top, stride, m_rowMin, m_smeared);
+          unmatchedFirst ? m_unmatched.data() : nullptr, m_surface.data(), a0, top, stride, m_rowMin, m_smeared);
   }
   const bool flying = s.flyingFraction > 0;
   if (flying) {
