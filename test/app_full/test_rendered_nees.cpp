@@ -108,6 +108,21 @@ ApproachNees approachNees(const p2pvs::D435Settings &settings, bool print)
     if (!det.found)
       continue;
     const p2pvs::test::Nees n = p2pvs::test::detectionNees(det, cMh);
+    if (print && std::getenv("P2PVS_PRINT_TILT")) {
+      // The error along the view's tilt in the wall (the line of sight's in-plane part) and across it.
+      const vpTranslationVector found = det.cMh.getTranslationVector(), e = found - cMh.getTranslationVector();
+      const vpColVector wallN{det.cMh[0][2], det.cMh[1][2], det.cMh[2][2]};
+      vpColVector sight{found[0], found[1], found[2]};
+      sight.normalize();
+      vpColVector t = sight - vpColVector::dotProd(sight, wallN) * wallN;
+      const double sinTilt = t.frobeniusNorm();
+      t.normalize();
+      const vpColVector ev{e[0], e[1], e[2]};
+      const vpColVector across = vpColVector::crossProd(wallN, t);
+      std::printf("  view %2d: tilt %.1f deg, error along it %+.3f mm, across %+.3f mm, along n %+.3f mm\n", k,
+                  std::asin(std::min(1.0, sinTilt)) * 180 / M_PI, 1e3 * vpColVector::dotProd(ev, t),
+                  1e3 * vpColVector::dotProd(ev, across), 1e3 * vpColVector::dotProd(ev, wallN));
+    }
     if (print)
       std::printf("  view %2d at %.3f m: NEES %7.2f (position %6.2f, axis %6.2f), error %.3f mm; rim %d points, %d on "
                   "the circle (rms %.2f mm), radius %.2f mm, axis from bore %d%s%s\n",
@@ -160,7 +175,7 @@ TEST(RenderedNees, AlongTheApproachWithFlyingPixelsAndFatteningTheCovarianceGrow
 
 // The break map's camera (docs/breakmap.md): fattening 1 px, flying pixels 10%, the D4's 1/32 px disparity step and
 // Nguyen's incidence term, along the approach.
-TEST(RenderedNees, AlongTheApproachWithTheBreakMapsArtefactsTheCovarianceIsHonest)
+TEST(RenderedNees, AlongTheApproachWithTheBreakMapsArtefacts)
 {
   const p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
   p2pvs::D435Settings s = p2pvs::d435Of(c)->d435.settings;
