@@ -199,8 +199,10 @@ TEST(HandEye, ANoisierViewIsJudgedByItsOwnNoiseACorruptedPoseIsStillFlagged)
     std::vector<PoseNoise> noise;
     std::vector<int> indices;
     const size_t blurred = 2 + static_cast<size_t>(seed), bad = 9;
+    // The blurred view's corners are 10x noisier (2 px): at 1.2 px the clang build's draws (the ASan lane) gave no
+    // set whose blurred view the raw rule flags, and the case this test is about did not exist there.
     for (size_t i = 0; i < oMc.size(); ++i) {
-      const ViewPose p = estimateViewPose(observe(cell, oMc[i].inverse(), i == blurred ? 1.2 : 0.2, rng), cell.cam);
+      const ViewPose p = estimateViewPose(observe(cell, oMc[i].inverse(), i == blurred ? 2.0 : 0.2, rng), cell.cam);
       ASSERT_TRUE(p.ok);
       EXPECT_GT(p.translationSdMm, 0);
       cMo.push_back(p.cMo);
