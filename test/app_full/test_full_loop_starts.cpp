@@ -11,6 +11,7 @@
 #include <visp3/core/vpMath.h>
 #include <visp3/core/vpThetaUVector.h>
 
+#include "support/ChainTiming.h"
 #include <p2pvs/config/SceneConfig.h>
 #include <p2pvs/config/ServoConfig.h>
 #include <p2pvs/loop/Campaign.h>
@@ -18,32 +19,11 @@
 #include <p2pvs/loop/Rig.h>
 #include <p2pvs/loop/ServoLoop.h>
 
+using p2pvs::test::convergedAt;
+using p2pvs::test::timeOptimalBound;
+
 namespace
 {
-
-/*!
-  No policy under the caps takes the tool from wMt0 to wMt1 faster than this: the straight line at v_max after a
-  ramp at a_max (and the ramp down), d / v_max + v_max / a_max, for the translation to within `tolerance`, and the
-  same for the rotation with w_max and alpha_max; the longer of the two.
-*/
-double timeOptimalBound(const p2pvs::RunSpec &c, double tolerance)
-{
-  const p2pvs::AccelerationPolicySpec &a = std::get<p2pvs::AccelerationPolicySpec>(c.policy);
-  const vpHomogeneousMatrix wMt0 = p2pvs::initialWMt(c), wMt1 = c.wMh * c.desiredCMh.inverse() * c.cMt;
-  const double travel = (wMt1.getTranslationVector() - wMt0.getTranslationVector()).frobeniusNorm();
-  const double turn = vpThetaUVector((wMt0.inverse() * wMt1).getRotationMatrix()).getTheta();
-  const double translation = std::max(0.0, travel - tolerance) / c.vMax + c.vMax / a.aMax;
-  const double rotation = turn / c.wMax + c.wMax / a.alphaMax;
-  return std::max(translation, rotation);
-}
-
-std::optional<double> convergedAt(const p2pvs::ServoSummary &s, double tolerance)
-{
-  for (const auto &[tol, t] : s.tConvergedAt)
-    if (std::abs(tol - tolerance) < 1e-12)
-      return t;
-  return std::nullopt;
-}
 
 /*!
   The most clean frames a gate at probability p may shut out of n without its covariance being wrong: the smallest

@@ -17,29 +17,19 @@
 
 #include <visp3/core/vpThetaUVector.h>
 
+#include "support/ChainTiming.h"
 #include <p2pvs/config/ServoConfig.h>
 #include <p2pvs/loop/PartPriors.h>
 #include <p2pvs/loop/Rig.h>
 #include <p2pvs/loop/ServoLoop.h>
 
+using p2pvs::test::convergedAt;
+using p2pvs::test::timeOptimalBound;
+
 namespace
 {
 
 namespace fs = std::filesystem;
-
-/*!
-  No policy under the caps takes the tool from its start to its goal faster than this (docs/policies.md): the
-  straight line at v_max after a ramp at a_max and the ramp down, for the translation to within `tolerance`, and the
-  same for the rotation with w_max and alpha_max; the longer of the two.
-*/
-double timeOptimalBound(const p2pvs::RunSpec &c, double tolerance)
-{
-  const p2pvs::AccelerationPolicySpec &a = std::get<p2pvs::AccelerationPolicySpec>(c.policy);
-  const vpHomogeneousMatrix wMt0 = p2pvs::initialWMt(c), wMt1 = c.wMh * c.desiredCMh.inverse() * c.cMt;
-  const double travel = (wMt1.getTranslationVector() - wMt0.getTranslationVector()).frobeniusNorm();
-  const double turn = vpThetaUVector((wMt0.inverse() * wMt1).getRotationMatrix()).getTheta();
-  return std::max(std::max(0.0, travel - tolerance) / c.vMax + c.vMax / a.aMax, turn / c.wMax + c.wMax / a.alphaMax);
-}
 
 void replaceOnce(std::string &s, const std::string &from, const std::string &to)
 {
@@ -64,14 +54,6 @@ std::string chainConfigFor(const std::string &target)
   const fs::path path = dir / ("flange_chain_" + target + ".yaml");
   std::ofstream(path) << text;
   return path.string();
-}
-
-std::optional<double> convergedAt(const p2pvs::ServoSummary &s, double tolerance)
-{
-  for (const auto &[tol, t] : s.tConvergedAt)
-    if (std::abs(tol - tolerance) < 1e-12)
-      return t;
-  return std::nullopt;
 }
 
 } // namespace
