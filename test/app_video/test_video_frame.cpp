@@ -80,6 +80,16 @@ Composed composeOne(const RunSpec &c, const CycleRecord &r, const DepthImage *de
   return {frame, composer.layout(), composer.lastOverlay(), composer.lastOverlayScale(), composer.panelCamera()};
 }
 
+//! A D435 frame that reads `mm` millimetres at every pixel.
+DepthImage uniformDepth(const CameraModel &cam, std::uint16_t mm)
+{
+  DepthImage depth;
+  depth.width = cam.width;
+  depth.height = cam.height;
+  depth.mm.assign(size_t(cam.width) * cam.height, mm);
+  return depth;
+}
+
 } // namespace
 
 TEST(VideoFrame, TheOverlayIsDrawnWhereTheFeatureSays)
@@ -125,10 +135,7 @@ TEST(VideoFrame, TheOverlayIsScaledFromTheLoopsOwnD435Frame)
 {
   const RunSpec c = loadRunSpecFile("config/paper_experiment.yaml");
   const CameraModel cam = d435Camera();
-  DepthImage depth;
-  depth.width = cam.width;
-  depth.height = cam.height;
-  depth.mm.assign(size_t(cam.width) * cam.height, 700);
+  const DepthImage depth = uniformDepth(cam, 700);
   const Composed out = composeOne(c, recordAt(c, c.initialCMh, true), &depth, &cam);
   vpFeaturePointToPlane f;
   f.setAxisLength(c.axisLength);
@@ -470,10 +477,7 @@ TEST(VideoFrame, TheTargetsPredictedMouthIsDrawnWhereThePriorProjects)
 {
   const RunSpec c = loadRunSpecFile("config/paper_experiment.yaml");
   const CameraModel cam = d435Camera();
-  DepthImage depth;
-  depth.width = cam.width;
-  depth.height = cam.height;
-  depth.mm.assign(size_t(cam.width) * cam.height, 700);
+  const DepthImage depth = uniformDepth(cam, 700);
   HolePriors priors;
   HolePrior target, other;
   target.cMh = vpHomogeneousMatrix(0.05, 0.02, 0.7, 0, 0, 0);
