@@ -486,12 +486,8 @@ scan:
   type: d435
 """
 
-SERVO = """{header}# p2pvs servo config/parts/{name}_servo.yaml --out out/{name}_servo
-# p2pvs campaign config/parts/{name}_servo.yaml --out out/{name}_campaign
-
-duration: 6.0               # the time-optimal bound from the campaign's starts is 2 to 3 s (docs/parts.md)
-start_delay: 0.5
-tolerance: 0.0001
+# The servo, its policy and the poses: the same in the kinematic servo config and the whole chain's.
+SERVO_AND_POSES = """tolerance: 0.0001
 axis_length: 0.1
 seed: 1
 servo:
@@ -504,7 +500,14 @@ poses:
   initial_cMh: [0.03, 0.12, 0.5, 0, 6, 4]   # the target seen from the camera at the start (0.5 m away)
   desired_cMh: [0, 0.15, 0.4, 0, 0, 0]      # the stand-off: 0.4 m in front of the target's mouth
   cMt: [0, 0.15, 0, 0, 0, 0]                # the tool on the camera's side, its axis 0.15 m beside the optical axis
-robot: kinematic
+"""
+
+SERVO = """{header}# p2pvs servo config/parts/{name}_servo.yaml --out out/{name}_servo
+# p2pvs campaign config/parts/{name}_servo.yaml --out out/{name}_campaign
+
+duration: 6.0               # the time-optimal bound from the campaign's starts is 2 to 3 s (docs/parts.md)
+start_delay: 0.5
+""" + SERVO_AND_POSES + """robot: kinematic
 camera: d435
 {scene}  floor: {{enabled: false}}  # seen beside the part or through its holes the floor defeats the detector (docs/parts.md)
 campaign:
@@ -527,20 +530,7 @@ CHAIN = """{header}# The whole chain on one hole:   p2pvs servo config/parts/{na
 
 duration: 10.0
 start_delay: 1.0
-tolerance: 0.0001
-axis_length: 0.1
-seed: 1
-servo:
-  form: pseudo_inverse_tool
-  tau: 0.004
-  v_max: 0.05
-  w_max: 40.0
-  saturation: {{type: acceleration, a_max: 1.0, alpha_max: 100.0, gain_t: 10.0, gain_r: 10.0}}
-poses:
-  initial_cMh: [0.03, 0.12, 0.5, 0, 6, 4]   # the target seen from the camera at the start (0.5 m away)
-  desired_cMh: [0, 0.15, 0.4, 0, 0, 0]      # the stand-off: 0.4 m in front of the target's mouth
-  cMt: [0, 0.15, 0, 0, 0, 0]                # the tool on the camera's side, its axis 0.15 m beside the optical axis
-robot:
+""" + SERVO_AND_POSES + """robot:
   type: kr120
   config: ../kr120r2500pro.yaml
 camera:
