@@ -535,6 +535,7 @@ start_delay: 1.0
   config: ../kr120r2500pro.yaml
 camera:
   type: d435
+  search_window: 5          # hole diameters (3 by default): the part's edge in a bolt's window tilts its wall (docs/parts.md)
 measurement:
   filter: fused
 fixture:                    # the part is believed a little off where it is; the detector is told its holes

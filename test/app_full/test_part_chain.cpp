@@ -56,12 +56,9 @@ std::string chainConfigFor(const std::string &target)
   return path.string();
 }
 
-} // namespace
-
-TEST(PartChain, OnABoltOfTheFlangeTheToolEndsOnThatHoleWithinATenthOfAMillimetreAndWithinItsBound)
+//! The whole chain on the flange's hole `target`, judged by the truth.
+void expectTheChainEndsOnTheHole(const std::string &target)
 {
-  // Not the config's own target: the one named is the one reached, of eight alike.
-  const std::string target = "bolt3";
   p2pvs::RunSpec c = p2pvs::loadRunSpecFile(chainConfigFor(target));
   ASSERT_TRUE(c.scene.part);
   ASSERT_TRUE(c.fixture.priors);
@@ -87,4 +84,20 @@ TEST(PartChain, OnABoltOfTheFlangeTheToolEndsOnThatHoleWithinATenthOfAMillimetre
   EXPECT_LE(*t01, 1.5 * bound) << "bound " << bound << " s";
   std::cout << target << ": lateral " << s.finalLateralMm << " mm, axis " << s.finalAxisDeg << " deg, 0.1 mm at "
             << *t01 << " s, bound " << bound << " s (" << *t01 / bound << "x)\n";
+}
+
+} // namespace
+
+TEST(PartChain, OnABoltOfTheFlangeTheToolEndsOnThatHoleWithinATenthOfAMillimetreAndWithinItsBound)
+{
+  // Not the config's own target: the one named is the one reached, of eight alike.
+  expectTheChainEndsOnTheHole("bolt3");
+}
+
+TEST(PartChain, OnTheTopBoltWhoseWindowThePartsEdgeCrossesTheAxisIsWithinFiveHundredthsOfADegree)
+{
+  // bolt7's mouth is 11 mm from the flange's edge, and from the tool's side the camera sees the edge's cylinder: in a
+  // window of 3 diameters the wall's fit is one-sided and takes that cylinder's first millimetres, and the axis ended
+  // 0.057 deg off, 0.1 mm never reached (docs/parts.md, "Why the upper bolts were off").
+  expectTheChainEndsOnTheHole("bolt7");
 }
