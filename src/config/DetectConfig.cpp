@@ -48,6 +48,11 @@ DetectConfig loadDetectConfigFile(const std::string &path, std::optional<unsigne
   c.detector.noise.baseline = c.render.d435.settings.baseline;
   c.detector.noise.subpixel = c.render.d435.settings.subpixel;
   c.detector.noise.fx = c.render.d435.camera.intrinsics.get_px();
+  if (c.render.d435.settings.edgeSmearing) { // the rendered frame's fattening, undone at the rim
+    c.detector.fattening.radiusPixels = c.render.d435.settings.smearRadius;
+    c.detector.fattening.jump = c.render.d435.settings.smearJump;
+  }
+  c.detector.flyingPixels = c.render.d435.settings.flyingFraction > 0;
   c.fixture = readFixture(root);
   // No root.finish(): the servo's keys belong to the servo.
   return c;

@@ -24,6 +24,12 @@ HoleDetectorParams detectorParamsFor(const Scene &scene, const D435Config &d435)
   p.noise.subpixel = d435.settings.subpixel;
   p.noise.baseline = d435.settings.baseline;
   p.noise.fx = d435.camera.intrinsics.get_px();
+  // The matcher's fattening of near surfaces over far ones, which the detector undoes at the rim.
+  if (d435.settings.edgeSmearing) {
+    p.fattening.radiusPixels = d435.settings.smearRadius;
+    p.fattening.jump = d435.settings.smearJump;
+  }
+  p.flyingPixels = d435.settings.flyingFraction > 0;
   return p;
 }
 

@@ -28,7 +28,8 @@ struct HoleDetector::Impl {
   std::vector<PixelClass> labels;
   std::vector<std::uint32_t> scratch; // the wall dropouts' closing
   std::vector<RimPoint> rim;
-  std::vector<RimPoint> edgeRim; // the rim's points on their pixel edges only (a blind bore's shallow bottom)
+  std::vector<PixelClass> rimLabels; // the labels with the sensor's edge fattening undone (params.fattening)
+  std::vector<RimPoint> edgeRim;     // the rim's points on their pixel edges only (a blind bore's shallow bottom)
 
   HoleDetection run(const Cloud &in, const CameraIntrinsics &K, const HoleDetectorParams &active);
   //! The window first when there is one, then the full frame if the window held no hole. cloudOf(window, Kw)
@@ -215,7 +216,12 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
 
   classifyPixels(in, *plane, active, labels);
   const DropoutClosing dropouts = closeWallDropouts(in, labels, scratch);
-  extractRimPoints(in, labels, K, *plane, active, rim);
+  const std::vector<PixelClass> *rimOf = &labels;
+  if (active.fattening.radiusPixels > 0) {
+    unfattenOpenings(in, K, *plane, active, labels, rimLabels, scratch);
+    rimOf = &rimLabels;
+  }
+  extractRimPoints(in, *rimOf, K, *plane, active, rim);
   // At the wall's far depth: the cluster tolerance and the smallest rim then hold for the farthest hole in view.
   const double footprint = pixelFootprint(plane->zFar, *plane, K);
   const double rExpected = 0.5 * active.expectedDiameter;

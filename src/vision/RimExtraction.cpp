@@ -128,6 +128,59 @@ DropoutClosing closeWallDropouts(const Cloud &cloud, std::vector<PixelClass> &la
   return out;
 }
 
+void unfattenOpenings(const Cloud &cloud, const CameraIntrinsics &K, const WallPlane &plane,
+                      const HoleDetectorParams &params, const std::vector<PixelClass> &labels,
+                      std::vector<PixelClass> &rimLabels, std::vector<std::uint32_t> &scratch)
+{
+  rimLabels = labels;
+  const int width = static_cast<int>(cloud.width), height = static_cast<int>(cloud.height);
+  const int r = params.fattening.radiusPixels;
+  if (r < 1 || width < 3 || height < 3 || labels.size() != static_cast<std::size_t>(width) * height ||
+      cloud.size() != labels.size())
+    return;
+  const double jump = params.fattening.jump;
+  // Far: behind the wall by more than the jump (a fattened-over surface's depth); without depth, where its ray is
+  // still inside the opening a jump behind the wall: the ray's point there, put back on the wall along n (a bore
+  // along the normal is the mouth's shape all the way down), falls on an opening pixel. A pixel without depth just
+  // inside the rim where the bore's side is seen (at grazing incidence, or a metal bore's lost depth) is no deeper
+  // than that, and was not fattened over.
+  const auto openingAt = [&](const Eigen::Vector3d &x) {
+    if (!(x.z() > 0))
+      return false;
+    const long u = std::lround(K.fx * x.x() / x.z() + K.cx), v = std::lround(K.fy * x.y() / x.z() + K.cy);
+    return u >= 0 && u < width && v >= 0 && v < height &&
+           labels[static_cast<std::size_t>(v) * width + static_cast<std::size_t>(u)] == PixelClass::Opening;
+  };
+  scratch.resize(labels.size());
+  std::uint32_t *far = scratch.data();
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * width + u;
+      far[i] = 0;
+      if (labels[i] != PixelClass::Opening)
+        continue;
+      const pcl::PointXYZ &q = cloud[i];
+      if (std::isfinite(q.z)) {
+        far[i] = plane.signedDistance(Eigen::Vector3d(q.x, q.y, q.z)) > jump;
+        continue;
+      }
+      const Eigen::Vector3d ray = pixelRay(K, u, v);
+      const double along = plane.n.dot(ray);
+      if (std::abs(along) < 1e-9)
+        continue;
+      far[i] = openingAt((jump - plane.offset) / along * ray - jump * plane.n);
+    }
+  std::vector<std::uint32_t> sum;
+  integrate(width, height, labels, true, far, sum);
+  // A wall pixel within r of a far pixel.
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u) {
+      PixelClass &l = rimLabels[static_cast<std::size_t>(v) * width + u];
+      if (l == PixelClass::Wall && boxSum(sum, width, height, u, v, r) > 0)
+        l = PixelClass::Opening;
+    }
+}
+
 void extractRimPoints(const Cloud &cloud, const std::vector<PixelClass> &labels, const CameraIntrinsics &K,
                       const WallPlane &plane, const HoleDetectorParams &params, std::vector<RimPoint> &rim)
 {
@@ -143,6 +196,13 @@ void extractRimPoints(const Cloud &cloud, const std::vector<PixelClass> &labels,
     // because of it as often as not), projected on the wall along the normal: on the mouth's circle if it shows the
     // bore's side, within a few pixels of the edge.
     double depth = 0;
+    // With flying pixels (params.flyingPixels): a bore side seen behind the mouth lies, on the wall, no further into
+    // the opening than the opening pixel's ray, half a pair past the edge; a flying pixel where the wall hides the
+    // bore lies further in, by its depth times its ray's slope.
+    const Eigen::Vector3d pair = po - pw;
+    const auto tooFarIn = [&](const Eigen::Vector3d &c) {
+      return params.flyingPixels && (c - edge).dot(pair) > 0.5 * pair.squaredNorm();
+    };
     const auto project = [&](int u, int v, Eigen::Vector3d &out) {
       if (u < 0 || u >= W || v < 0 || v >= H)
         return false;
@@ -152,8 +212,10 @@ void extractRimPoints(const Cloud &cloud, const std::vector<PixelClass> &labels,
       const Eigen::Vector3d b(q.x, q.y, q.z);
       const double s = plane.signedDistance(b);
       const Eigen::Vector3d c = b - s * plane.n;
-      if (!(s > 0) || s > kBoreSideDepthThresholds * openingThreshold(params, b.z()) ||
-          (c - edge).norm() > kBoreSideGatePixels * (po - pw).norm())
+      // A fattened pixel (params.fattening) reads the wall: its depth is no bore side's.
+      const double nearest = params.fattening.radiusPixels > 0 ? openingThreshold(params, b.z()) : 0.0;
+      if (!(s > nearest) || s > kBoreSideDepthThresholds * openingThreshold(params, b.z()) ||
+          (c - edge).norm() > kBoreSideGatePixels * (po - pw).norm() || tooFarIn(c))
         return false;
       out = c;
       depth = s;
@@ -165,7 +227,8 @@ void extractRimPoints(const Cloud &cloud, const std::vector<PixelClass> &labels,
     if (!fromDepth && std::isfinite(q.z)) {
       const Eigen::Vector3d b(q.x, q.y, q.z);
       const double s = plane.signedDistance(b);
-      if (s < 2 * openingThreshold(params, b.z())) {
+      const bool fattened = params.fattening.radiusPixels > 0 && !(s > openingThreshold(params, b.z()));
+      if (s < 2 * openingThreshold(params, b.z()) && !fattened && !tooFarIn(b - s * plane.n)) {
         p = b - s * plane.n;
         depth = s;
         fromDepth = true;

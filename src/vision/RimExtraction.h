@@ -61,6 +61,22 @@ DropoutClosing closeWallDropouts(const Cloud &cloud, std::vector<PixelClass> &la
                                  int radius = kDropoutClosingPixels);
 
 /*!
+  The sensor's foreground fattening undone (docs/detector.md#edge-fattening): rimLabels is labels with every wall
+  pixel that the fattening (HoleDetectorParams::fattening, radius r) can have made wall turned back into an opening.
+  A far pixel (an opening pixel behind the wall by more than the fattening's jump, or without depth where its ray a
+  jump behind the wall, put back on the wall along n, still falls in the opening) that the fattening left far has no
+  surface nearer by the jump within r of it, so every pixel within r of it is truly off the wall: the wall pixels within
+  r of the far pixels are the ones the fattening made. The far pixels that count are those whose whole 3x3 square is
+  far, taken back out by one pixel (a morphological opening): a flying pixel (a depth drawn between the wall and the far
+  surface) or a dropout alone beside the rim, which has no such square, opens nothing. Where the bore's side is seen
+  just behind the wall there is no jump, nothing was fattened, and nothing is opened. Labels are unchanged with r = 0;
+  scratch is reused storage.
+*/
+void unfattenOpenings(const Cloud &cloud, const CameraIntrinsics &K, const WallPlane &plane,
+                      const HoleDetectorParams &params, const std::vector<PixelClass> &labels,
+                      std::vector<PixelClass> &rimLabels, std::vector<std::uint32_t> &scratch);
+
+/*!
   A rim point sits on the edge between a wall pixel and a 4-neighbour opening pixel. Where the opening pixel has
   no depth or lies far behind the wall (the wall occludes the bore), the point is placed where the ray through the
   middle of that pixel edge meets the wall plane, not at the measured depth: the plane is known from thousands of
@@ -71,6 +87,8 @@ DropoutClosing closeWallDropouts(const Cloud &cloud, std::vector<PixelClass> &la
   the pair when it is behind the wall and lands within a few pixels of the edge (its label, unlike the opening
   pixel's, owes nothing to its own depth noise: the opening pixel's depth passed the threshold because of its noise
   as often as not, and then came with it), else the opening pixel's, when it lies within twice the threshold.
+  With the sensor's fattening undone (unfattenOpenings), an opening pixel that reads the wall's depth was fattened:
+  its depth is the wall's, not the bore's, and only a pixel behind the wall by the opening threshold is taken.
 */
 struct RimPoint {
   Eigen::Vector3d p;         //!< on the wall plane, camera frame (m): where the circle is fitted

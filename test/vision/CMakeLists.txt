@@ -26,6 +26,7 @@ target_link_libraries(test_vision PRIVATE ${PCL_COMMON_LIBRARIES})
 if(TARGET p2pvs_sim_render)
   p2pvs_add_test(test_vision_rendered
     SOURCES test_rendered.cpp test_tilted_rendered.cpp test_rim_rendered.cpp test_chamfer_rendered.cpp
+            test_fattening_rendered.cpp
     LIBS p2pvs_vision_test_support p2pvs_sim_render
     TIMEOUT 300)
   # test_rim_rendered checks the rim stage itself: the room's private headers, and PCL's.

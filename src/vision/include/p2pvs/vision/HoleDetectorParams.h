@@ -25,6 +25,18 @@ struct DepthNoiseModel {
   double sigma(double z) const { return d435::axialNoise(z, fx, subpixel, baseline); }
 };
 
+/*!
+  The depth sensor's foreground fattening across depth edges (HoleDetectorParams::fattening): a stereo matcher's
+  window straddling a near and a far surface matches the near one's texture, so a pixel within radiusPixels of a
+  surface nearer by more than jump reads that surface (docs/d435.md#edge-smearing). At a hole's mouth the wall then
+  grows into the opening by radiusPixels wherever it hides the bore, and not where the bore's side is seen close
+  behind it (no jump there). The detector undoes it before the rim is taken (docs/detector.md#edge-fattening).
+*/
+struct EdgeFattening {
+  int radiusPixels = 0; //!< px (a (2r+1)^2 square); 0: the sensor fattens nothing (the default), nothing undone
+  double jump = 0.02;   //!< m; a surface this much farther than a neighbour within the radius is fattened over
+};
+
 //! Where the mouth's centre of a bore drilled at an angle is taken (HoleDetectorParams::tiltedMouth).
 enum class TiltedMouth {
   RimCircle,     //!< the rim circle's centre on the wall
@@ -145,6 +157,21 @@ struct HoleDetectorParams {
     (one hole, or the nearest to expectedPosition).
   */
   std::optional<HolePriors> priors;
+
+  //! The sensor's edge fattening, to undo on the rim (EdgeFattening; the D435's edge_smearing and smear_radius, set
+  //! where the sensor's settings are known: detectorParamsFor). Default: none.
+  EdgeFattening fattening;
+  /*!
+    The sensor gives flying pixels (D435Settings::flyingFraction > 0): a share of the pixels at a depth edge read a
+    depth between the two surfaces. Where the wall hides the bore, such a pixel beside the rim passes for the bore's
+    side seen behind the mouth, and its point, projected on the wall, lies inside the mouth by its depth times the
+    ray's slope, with the weight of a point measured in depth. With this set, a rim point is taken from depth only
+    where it lies no further into the opening than the opening pixel's own ray on the wall (half a pixel past the
+    edge, as a bore's side seen behind the mouth does), else the pixel edge is the rim point
+    (docs/detector.md#flying-pixels-at-the-rim). A bore drilled at an angle puts some of its side's points further
+    in than that, which this then gives up. false: not told (the default).
+  */
+  bool flyingPixels = false;
 };
 
 } // namespace p2pvs

@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The sensor's foreground fattening (D435Settings::edgeSmearing) undone on the rim (HoleDetectorParams::fattening,
+// docs/detector.md#edge-fattening), on frames of the project's renderer and D435 model against the renderer's truth:
+// the rim points of a fattened frame lie on the true mouth, and the mouth's centre on the break map's tilted views,
+// where the free circle (the axis unknown) traded its centre against its radius, is within the map's millimetre.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include <p2pvs/sim/SimulatedD435.h>
+#include <p2pvs/vision/HoleDetector.h>
+
+#include "DepthCloud.h"
+#include "RimExtraction.h"
+#include "WallPlane.h"
+#include "support/RenderedWall.h"
+#include "support/SyntheticDepth.h"
+
+using namespace p2pvs;
+
+namespace
+{
+
+//! The mean distance (m) of the rim points to the true mouth's circle on the half the wall hides the bore behind
+//! (no bore side seen: the fattened one) and on the half where the bore's side is seen (nothing fattened).
+struct HalfResiduals {
+  double seen = 0, hidden = 0;
+  int seenPoints = 0, hiddenPoints = 0;
+};
+
+//! At the servo's goal view (0.6 m ahead, 0.15 m aside: the bore's side is seen behind the lower half of the mouth),
+//! shifted by sub-pixel steps frame to frame, with the sensor fattening by radius px.
+HalfResiduals residualsAtTheGoal(int radius, bool undo, int frames)
+{
+  const Scene scene = test::renderedWall();
+  const CameraIntrinsics K = test::detectorIntrinsics(d435Camera());
+  HoleDetectorParams params;
+  params.fattening.radiusPixels = undo ? radius : 0;
+  D435Settings settings;
+  settings.edgeSmearing = true;
+  settings.smearRadius = radius;
+  SimulatedD435 camera(scene, d435Camera(), settings);
+  HalfResiduals r;
+  for (int frame = 0; frame < frames; ++frame) {
+    camera.model().reseed(static_cast<std::uint64_t>(frame + 1));
+    const double step = 0.6 / K.fx / 5;
+    const vpHomogeneousMatrix cMh(step * (frame % 5), 0.15 + step * ((frame / 5) % 5), 0.6, 0, 0, 0);
+    const vpHomogeneousMatrix wMc = scene.holes[0].wMh * cMh.inverse();
+    Cloud cloud;
+    depthToCloud(camera.capture(wMc, false).depth.mm, K, 0.001, cloud);
+    std::string why;
+    const std::optional<WallPlane> plane = fitWallPlane(cloud, params, why);
+    if (!plane) {
+      ADD_FAILURE() << "no wall plane: " << why;
+      continue;
+    }
+    std::vector<PixelClass> labels, rimLabels;
+    std::vector<std::uint32_t> scratch;
+    std::vector<RimPoint> rim;
+    classifyPixels(cloud, *plane, params, labels);
+    unfattenOpenings(cloud, K, *plane, params, labels, rimLabels, scratch);
+    extractRimPoints(cloud, rimLabels, K, *plane, params, rim);
+    const Eigen::Vector3d centre(cMh[0][3], cMh[1][3], cMh[2][3]); // the hole frame is the camera's, shifted
+    for (const RimPoint &q : rim) {
+      const Eigen::Vector2d d = (q.p - centre).head<2>();
+      const double residual = d.norm() - 0.025;
+      if (std::abs(residual) > 0.006) // the rims of other edges in view
+        continue;
+      if (d.y() > 0.25 * 0.025) {
+        r.seen += residual;
+        ++r.seenPoints;
+      } else if (d.y() < -0.25 * 0.025) {
+        r.hidden += residual;
+        ++r.hiddenPoints;
+      }
+    }
+  }
+  r.seen /= std::max(1, r.seenPoints);
+  r.hidden /= std::max(1, r.hiddenPoints);
+  return r;
+}
+
+} // namespace
+
+TEST(EdgeFattening, UndoneTheRimPointsOfAFattenedFrameLieOnTheMouth)
+{
+  constexpr int kFrames = 25;
+  const double footprint = 0.6 / test::detectorIntrinsics(d435Camera()).fx;
+  for (int radius : {1, 2}) {
+    const HalfResiduals as = residualsAtTheGoal(radius, false, kFrames),
+                        undone = residualsAtTheGoal(radius, true, kFrames);
+    std::printf("goal view, fattening %d px, mean distance of the rim points to the true mouth: hidden side %+.3f px "
+                "(as read %+.3f px, %d points), seen side %+.3f px (as read %+.3f px)\n",
+                radius, undone.hidden / footprint, as.hidden / footprint, undone.hiddenPoints, undone.seen / footprint,
+                as.seen / footprint);
+    // The case exists: where the wall hides the bore, the read rim is inside the mouth by about the radius.
+    EXPECT_LT(as.hidden, -0.5 * radius * footprint);
+    // A tenth of a pixel: the pixel grid's share of the centre's error that the detection's covariance allows
+    // (HoleDetectorParams::rimSystematicPixels); the seen side, which the sensor did not fatten, as well.
+    EXPECT_LT(std::abs(undone.hidden), 0.1 * footprint) << radius << " px";
+    EXPECT_LT(std::abs(undone.seen), 0.1 * footprint) << radius << " px";
+  }
+}
+
+TEST(EdgeFattening, UndoneTheMouthOnTheBreakMapsTiltedViewsIsWithinAMillimetre)
+{
+  // config/break_map.yaml's fattening, 1 px, alone: what broke the free circle's centre on the map's matte views
+  // (with the map's flying pixels and disparity step too, single frames at 0.7 m are still 1.2 mm off:
+  // docs/breakmap.md).
+  const Scene scene = test::renderedWall();
+  D435Settings settings;
+  settings.edgeSmearing = true;
+  settings.smearRadius = 1;
+  SimulatedD435 camera(scene, d435Camera(), settings);
+  const CameraIntrinsics K = test::detectorIntrinsics(d435Camera());
+  HoleDetectorParams declared;
+  declared.fattening.radiusPixels = 1;
+  HoleDetector undone(declared), asRead{HoleDetectorParams{}};
+  double worst = 0, worstAsRead = 0;
+  int n = 0;
+  // The break map's view (p2pvs scan): range r along the line of sight at `angle` from the hole's axis, aimed at
+  // the mouth. At 0.7 m and +-10 deg the free circle was 1.7 to 2.3 mm off with the fattening as read (at 1.1 m it
+  // is still 1.2 to 1.5 mm off in some frames with the fattening undone: docs/breakmap.md).
+  for (const double range : {0.7})
+    for (const double angle : {-10.0, 10.0})
+      for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+        const double a = angle * M_PI / 180;
+        const vpHomogeneousMatrix wMc =
+            scene.holes[0].wMh * test::scanPose(range * std::cos(a), range * std::sin(a), -angle, 0);
+        const vpHomogeneousMatrix cMh = wMc.inverse() * scene.holes[0].wMh;
+        camera.model().reseed(seed);
+        const D435Capture shot = camera.capture(wMc, false);
+        const auto centreError = [&](HoleDetector &detector) {
+          const HoleDetection d = detector.detect(shot.depth.mm, K);
+          if (!d.found) {
+            ADD_FAILURE() << range << " m, " << angle << " deg, seed " << seed << ": " << d.reason;
+            return 1.0;
+          }
+          return (d.cMh.getTranslationVector() - cMh.getTranslationVector()).frobeniusNorm();
+        };
+        const double e = centreError(undone), e0 = centreError(asRead);
+        EXPECT_LT(e, 1e-3) << range << " m, " << angle << " deg, seed " << seed;
+        worst = std::max(worst, e);
+        worstAsRead = std::max(worstAsRead, e0);
+        ++n;
+      }
+  std::printf("break map's tilted views, %d frames: worst centre error %.3f mm with the fattening undone, %.3f mm as "
+              "read\n",
+              n, worst * 1000, worstAsRead * 1000);
+  EXPECT_GT(worstAsRead, 1e-3) << "the case exists: as read, the fattening moves a centre beyond the millimetre";
+}
