@@ -7,14 +7,15 @@
 //
 //   sweep_hole_priors [--part flange|plate | --config PART.yaml] [--frames N] [--min-fraction f] [--max-fraction f]
 //                     [--seed s] [--bound actual|max] [--window k] [--csv file] [--overlay DIR]
-//                     [--bore-min-points n]
+//                     [--bore-min-points n] [--mouth-axis on|off]
 //
 // --part: the analytic stand-ins on the renderer's wall (test/vision/support/PartLayouts.h); --config: a part from CAD
 // with its declared holes (a render config with scene.part, e.g. config/parts/flange.yaml). --window: the detector's
 // search window (HoleDetectorParams::searchWindowDiameters, centred on the target's prediction; 0, the default: the
 // whole frame). --bore-min-points: HoleDetectorParams::boreMinPoints (the bore's cylinder is fitted on at least
-// that many points, half of them on its side; default the detector's). A part with one hole (the bosses) has no
-// neighbour: its fraction is of 10 mm.
+// that many points, half of them on its side; default the detector's). --mouth-axis: HoleDetectorParams::
+// mouthProfileAxis (default on, the detector's; off: a tilted bore without its cylinder keeps the wall's normal, as
+// before). A part with one hole (the bosses) has no neighbour: its fraction is of 10 mm.
 //
 // Prints one line per target and the totals; --csv writes one row per frame; --overlay writes, for each target, its
 // first frame and its first frame of each other verdict as depth panels with the openings and the priors drawn
@@ -53,7 +54,7 @@ namespace
       stderr,
       "sweep_hole_priors: %s\nusage: sweep_hole_priors [--part flange|plate | --config PART.yaml] [--frames N] "
       "[--min-fraction f] [--max-fraction f] [--seed s] [--bound actual|max] [--window k] [--csv file] "
-      "[--overlay DIR] [--bore-min-points n]\n",
+      "[--overlay DIR] [--bore-min-points n] [--mouth-axis on|off]\n",
       why);
   std::exit(2);
 }
@@ -93,6 +94,7 @@ int main(int argc, char **argv)
   double window = 0;
   int boreMinPoints = HoleDetectorParams{}.boreMinPoints;
   int frames = 100;
+  bool mouthAxis = HoleDetectorParams{}.mouthProfileAxis;
   double minFraction = 0, maxFraction = 0.4;
   unsigned seed = 1;
   for (int i = 1; i < argc; ++i) {
@@ -122,7 +124,12 @@ int main(int argc, char **argv)
       window = std::atof(v);
     else if (a == "--bore-min-points")
       boreMinPoints = std::atoi(v);
-    else
+    else if (a == "--mouth-axis") {
+      const std::string on = v;
+      if (on != "on" && on != "off")
+        usage("--mouth-axis must be on or off");
+      mouthAxis = on == "on";
+    } else
       usage(("unknown option " + a).c_str());
   }
   if (part != "flange" && part != "plate")
@@ -168,7 +175,7 @@ int main(int argc, char **argv)
     usage(("cannot write " + csvPath).c_str());
   if (csv)
     std::fprintf(csv, "part,target,frame,d,theta_deg,phi_deg,fraction,verdict,centre_mm,axis_deg,reason,bore_fitted,"
-                      "axis_from_bore,bore_note\n");
+                      "axis_from_bore,bore_note,axis_from_mouth\n");
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> distance(0.35, 0.6), angle(-20, 20), turn(-M_PI, M_PI),
       fraction(minFraction, maxFraction);
@@ -195,6 +202,7 @@ int main(int argc, char **argv)
       HoleDetectorParams params;
       params.searchWindowDiameters = window;
       params.boreMinPoints = boreMinPoints;
+      params.mouthProfileAxis = mouthAxis;
       const double told = (bound == "max" ? maxFraction : f) * D;
       if (source) {
         // The loop's own priors (PartPriors.cpp): each declared hole's frame, its axis tilted or not.
@@ -258,9 +266,9 @@ int main(int argc, char **argv)
           for (char &ch : *text)
             if (ch == ',' || ch == '"')
               ch = ';';
-        std::fprintf(csv, "%s,%zu,%d,%.4f,%.2f,%.2f,%.3f,%s,%.4f,%.4f,%s,%d,%d,%s\n", part.c_str(), target, k, d, theta,
-                     phi, f, verdict.c_str(), centreMm, axisDeg, reason.c_str(), int(det.boreFitted),
-                     int(det.axisFromBore), note.c_str());
+        std::fprintf(csv, "%s,%zu,%d,%.4f,%.2f,%.2f,%.3f,%s,%.4f,%.4f,%s,%d,%d,%s,%d\n", part.c_str(), target, k, d,
+                     theta, phi, f, verdict.c_str(), centreMm, axisDeg, reason.c_str(), int(det.boreFitted),
+                     int(det.axisFromBore), note.c_str(), int(det.axisFromMouth));
       }
     }
     print(layout[target].name.c_str(), c);

@@ -10,6 +10,7 @@ add_library(p2pvs_vision
   RimCircle.cpp
   MouthAcrossBore.cpp
   BoreAxis.cpp
+  ProfileAxis.cpp
   HolePose.cpp
   DetectionCovariance.cpp
   HoleDetection.cpp

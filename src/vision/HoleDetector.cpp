@@ -14,6 +14,7 @@
 #include "HolePose.h"
 #include "MouthAcrossBore.h"
 #include "PixelFootprint.h"
+#include "ProfileAxis.h"
 #include "RimCircle.h"
 #include "RimExtraction.h"
 #include "TargetChoice.h"
@@ -356,6 +357,28 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
   if (active.fitBoreAxis) {
     std::string boreWhy;
     bore = fitBoreAxis(in, labels, K, *plane, mouth, active, boreWhy);
+    // A bore declared at an angle to the wall whose side is too little in view for its cylinder: its axis from the
+    // mouth, a cut of the bore's known profile by the part's surface (ProfileAxis.h), started from the prior's axis.
+    std::optional<Eigen::Vector3d> declaredTilt;
+    if (!bore && active.priors && active.mouthProfileAxis) {
+      const vpHomogeneousMatrix &cMt = active.priors->holes[active.priors->target].cMh;
+      const Eigen::Vector3d priorAxis(cMt[0][2], cMt[1][2], cMt[2][2]);
+      if (std::acos(std::clamp(priorAxis.dot(plane->n), -1.0, 1.0)) > active.boreMinTiltDeg * M_PI / 180.0)
+        declaredTilt = priorAxis;
+    }
+    if (declaredTilt) {
+      BoreProfile profile;
+      profile.radius = rExpected;
+      // The lip the wall occludes the bore with is the bore's own edge, r = R, chamfer or not: a 1 mm chamfer lies
+      // within the wall's opening threshold (3 sigma_z, 2.8 mm at 0.5 m) and is not told from the face.
+      std::string mouthWhy;
+      bore = boreAxisFromMouth(in, labels, *holes[best].points, *holes[best].rim, K, *plane, mouth, *declaredTilt,
+                               profile, active, mouthWhy);
+      if (bore)
+        d.axisFromMouth = true;
+      else
+        boreWhy += "; " + mouthWhy;
+    }
     if (bore) {
       d.boreFitted = true;
       const double tilt = std::acos(std::clamp(bore->axis.dot(plane->n), -1.0, 1.0));
@@ -367,13 +390,13 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
         // millimetres, projected on the wall along the wall's normal, lie off the mouth by their depth times the
         // tilt's tangent (RimExtraction.h). Put back along the bore's axis they lie on the mouth; the cylinder's
         // axis meets the wall at the mouth's centre too, less precisely (HoleDetectorParams::tiltedMouth).
-        if (active.tiltedMouth == TiltedMouth::RimAcrossBore)
+        if (active.tiltedMouth == TiltedMouth::RimAcrossBore && !d.axisFromMouth)
           across = mouthAcrossBore(*holes[best].points, *holes[best].rim, *plane, bore->axis, mouth, K, active);
         if (across) {
           centre = across->centre;
           mouthSource = MouthSource::RimAcrossBore;
           d.mouthFromBore = true;
-        } else if (active.tiltedMouth != TiltedMouth::RimCircle) {
+        } else if (active.tiltedMouth != TiltedMouth::RimCircle || d.axisFromMouth) {
           centre = bore->mouth;
           mouthSource = MouthSource::Bore;
           d.mouthFromBore = true;

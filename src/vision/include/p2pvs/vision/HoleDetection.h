@@ -70,6 +70,10 @@ struct HoleDetection {
   //! The origin of cMh was taken with the bore cylinder's axis (HoleDetectorParams::tiltedMouth): the rim put back
   //! on the mouth along it, or where it meets the wall; not the rim circle's centre on the wall.
   bool mouthFromBore = false;
+  //! The bore's axis (and mouth) came from the mouth's shape, a cut of the bore's declared profile by the part's
+  //! surface, where the cylinder found too little of the bore's side (a bore declared at an angle to the wall by the
+  //! priors; docs/detector.md#the-axis-from-the-mouth). boreFitted and axisFromBore are then set as for a cylinder.
+  bool axisFromMouth = false;
   vpTranslationVector rimCentre;  //!< the rim circle's centre on the wall (camera frame, m), whatever the origin
   RimEdge edge = RimEdge::Single; //!< the edge the rim circle was fitted on
 

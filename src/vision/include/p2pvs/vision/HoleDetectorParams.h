@@ -117,6 +117,13 @@ struct HoleDetectorParams {
   int boreMinPoints = 150;
   int boreMaxPoints = 400; //!< the bore is subsampled to this many points
   double boreSigmas = 2;   //!< cylinder inlier distance, in sigma_z at the hole
+  /*!
+    Where the bore's cylinder is not found and the priors declare the target's axis at an angle to the wall (beyond
+    boreMinTiltDeg), the axis and the mouth are fitted to the mouth itself, the cut of the bore's known profile
+    (expectedDiameter, and chamferWidth as a 45 deg chamfer) by the part's surface (docs/detector.md#the-axis-from-
+    the-mouth). False: the wall's normal, as before.
+  */
+  bool mouthProfileAxis = true;
 
   int minValidPoints = 2000; //!< fewer valid depth points than this: too few to work on
 
