@@ -35,6 +35,9 @@ constexpr double kBottomMargin = 2e-3;
 //! The width (m) of the ring of the face about the mouth whose quadric the axis's crossing is taken on.
 constexpr double kFaceRing = 8e-3;
 
+//! The largest turn of the axis (rad) one step of the fit may make.
+constexpr double kMaxTurn = 0.02;
+
 using Vec5 = Eigen::Matrix<double, 5, 1>;
 using Mat5 = Eigen::Matrix<double, 5, 5>;
 
@@ -228,9 +231,15 @@ std::optional<ProfileAxisFit> fitProfileAxis(const ProfileAxisInput &in, std::st
     for (int tries = 0; tries < 12 && !stepped; ++tries) {
       Mat5 A = H;
       A.diagonal() += lambda * H.diagonal();
-      const Vec5 step = -A.ldlt().solve(g);
+      Vec5 step = -A.ldlt().solve(g);
       if (!step.allFinite())
         break;
+      // A trust region: a plane's cut fits the cylinder tilted as far the other way as well as the true one
+      // (ProfileAxis.AnEllipseOfSemiAxesRAndROverCosTIsTheCutOfTheCylinderTiltedT), and a full Gauss-Newton step from
+      // a start some degrees off can land nearer that mirror; a step turns the axis by kMaxTurn at most.
+      const double turn = step.segment<2>(2).norm() / L;
+      if (turn > kMaxTurn)
+        step *= kMaxTurn / turn;
       Eigen::Vector3d c2, a2;
       apply(step, c2, a2);
       if (normal(c2, a2, nullptr, nullptr) <= cost) {

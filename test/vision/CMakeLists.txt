@@ -12,9 +12,9 @@ target_link_libraries(p2pvs_vision_test_support PUBLIC p2pvs_vision)
 p2pvs_add_test(test_vision
   SOURCES test_synthetic_depth.cpp test_frontal.cpp test_scan.cpp test_tilted.cpp test_negatives.cpp
           test_bad_input.cpp test_rim_circle.cpp test_pixel_footprint.cpp test_covariance.cpp
-          test_rim_clusters.cpp test_priors.cpp test_wall_dropouts.cpp
+          test_rim_clusters.cpp test_priors.cpp test_wall_dropouts.cpp test_profile_axis.cpp
   LIBS p2pvs_vision_test_support
-  TEST_LABELS "fast:^(SyntheticDepth|HoleDetectorBadInput|HoleDetectorCloud|HoleDetectorTilted|HoleDetectorNegatives\\.HoleOfAnotherSize|HolePriorsGates|WallDropouts\\.TheClosing)"
+  TEST_LABELS "fast:^(SyntheticDepth|HoleDetectorBadInput|HoleDetectorCloud|HoleDetectorTilted|HoleDetectorNegatives\\.HoleOfAnotherSize|HolePriorsGates|WallDropouts\\.TheClosing|ProfileAxis)"
   TIMEOUT 300)
 # Only the tests that hand the detector a pcl::PointCloud need PCL's headers.
 target_include_directories(test_vision SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
@@ -39,6 +39,16 @@ if(TARGET p2pvs_sim_render)
     TIMEOUT 300)
   target_include_directories(test_vision_window SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_link_libraries(test_vision_window PRIVATE ${PCL_COMMON_LIBRARIES})
+  # The boss's tilted bore on rendered frames of its mesh (config/parts, the meshes written by p2pvs_parts).
+  if(TARGET p2pvs_config)
+    p2pvs_add_test(test_vision_boss
+      SOURCES test_boss_rendered.cpp
+      LIBS p2pvs_vision_test_support p2pvs_sim_render p2pvs_config
+      TIMEOUT 300)
+    if(TARGET p2pvs_parts)
+      add_dependencies(test_vision_boss p2pvs_parts)
+    endif()
+  endif()
 endif()
 
 # `p2pvs detect`, when the app is built.
