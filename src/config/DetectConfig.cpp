@@ -18,6 +18,8 @@ HoleDetectorParams loadDetectorParams(const ConfigNode &d, double defaultDiamete
   }
   p.fitBoreAxis = d.getBool("fit_bore_axis", p.fitBoreAxis);
   p.chamferWidth = d.getDouble("chamfer_width", p.chamferWidth, Bounds::nonNegative(), "m, radial (0: none)");
+  // A recorded frame's matcher step (the D4's 1/32 px), for the covariance (docs/detector.md#the-depths-two-roundings).
+  p.noise.disparityStep = d.getDouble("disparity_step", p.noise.disparityStep, Bounds::range(0, 0.5), "px (0: none)");
   d.finish();
   return p;
 }
@@ -48,6 +50,8 @@ DetectConfig loadDetectConfigFile(const std::string &path, std::optional<unsigne
   c.detector.noise.baseline = c.render.d435.settings.baseline;
   c.detector.noise.subpixel = c.render.d435.settings.subpixel;
   c.detector.noise.fx = c.render.d435.camera.intrinsics.get_px();
+  if (!root.childOrEmpty("detector").has("disparity_step"))
+    c.detector.noise.disparityStep = c.render.d435.settings.disparityStep; // the rendered camera's, as the servo's
   c.fixture = readFixture(root);
   // No root.finish(): the servo's keys belong to the servo.
   return c;

@@ -24,6 +24,7 @@ HoleDetectorParams detectorParamsFor(const Scene &scene, const D435Config &d435)
   p.noise.subpixel = d435.settings.subpixel;
   p.noise.baseline = d435.settings.baseline;
   p.noise.fx = d435.camera.intrinsics.get_px();
+  p.noise.disparityStep = d435.settings.disparityStep; // 0 unless the camera's disparity is stepped
   return p;
 }
 

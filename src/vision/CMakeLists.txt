@@ -6,6 +6,8 @@ find_package(PCL REQUIRED COMPONENTS common sample_consensus segmentation featur
 add_library(p2pvs_vision
   DepthCloud.cpp
   WallPlane.cpp
+  DepthRounding.cpp
+  WallPull.cpp
   RimExtraction.cpp
   RimCircle.cpp
   MouthAcrossBore.cpp

@@ -400,8 +400,13 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
     for (unsigned c = 0; c < 4; ++c)
       if (!std::isfinite(d.cMh[r][c]))
         return failed(HoleDetectionFailure::BadInput, "non-finite pose");
+  // A wall that loses lone pixels mirrors the projector, and a mirror shows depths behind it too (docs/d435.md#
+  // materials): those within the inlier distance pulled the plane's offset (WallPull.h).
+  WallPlane wall = *plane;
+  if (dropouts.closed)
+    wall.covariance(2, 2) += plane->inlierPull * plane->inlierPull;
   Eigen::Matrix<double, 6, 6> S =
-      detectionCovariance(*plane, mouth, source, bore ? &*bore : nullptr, mouthSource,
+      detectionCovariance(wall, mouth, source, bore ? &*bore : nullptr, mouthSource,
                           active.boreMaxTiltDeg * M_PI / 180.0, across ? &*across : nullptr);
   if (source == AxisSource::Unknown && active.expectedDiameter > 0) {
     // The free circle (no radius prior: the axis, and so the mouth's shape, is unknown) trades its radius against

@@ -17,6 +17,9 @@ struct WallPlane {
   double zFar = 0; //!< a far depth of the wall in view (90th percentile), where thresholds are set
   int inliers = 0;
   double rms = 0;
+  //! How far inliers that are not the wall (read all on one side of it) pulled the offset (m; inlierPull,
+  //! WallPull.h), not in covariance: the detector adds it where the wall showed dropouts (HoleDetector.cpp).
+  double inlierPull = 0;
 
   /*!
     The fit's uncertainty. A small change of the plane is written with three parameters theta = (t1, t2, d): the

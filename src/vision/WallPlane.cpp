@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "WallPlane.h"
 
+#include "DepthRounding.h"
+#include "WallPull.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -103,6 +106,9 @@ void setPlaneCovariance(WallPlane &plane, const Cloud &sample, const std::vector
   plane.e2 = plane.n.cross(plane.e1);
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero(), B = Eigen::Matrix3d::Zero();
   double model = 0, residual = 0;
+  std::vector<double> distances, variances;
+  distances.reserve(inliers.size());
+  variances.reserve(inliers.size());
   for (int i : inliers) {
     const Eigen::Vector3d p = sample[i].getVector3fMap().cast<double>();
     const Eigen::RowVector3d J = plane.heightJacobian(p);
@@ -114,7 +120,10 @@ void setPlaneCovariance(WallPlane &plane, const Cloud &sample, const std::vector
     model += var;
     const double d = plane.signedDistance(p);
     residual += d * d;
+    distances.push_back(d);
+    variances.push_back(var);
   }
+  plane.inlierPull = inlierPull(distances, variances);
   const Eigen::Matrix3d Ainv = A.inverse();
   if (!(model > 0) || !Ainv.allFinite()) {
     plane.covariance = Eigen::Matrix3d::Zero();
@@ -123,6 +132,9 @@ void setPlaneCovariance(WallPlane &plane, const Cloud &sample, const std::vector
   plane.covariance = std::max(1.0, residual / model) * Ainv * B * Ainv;
   if (tiles > 0)
     widenByResidualTiles(plane, sample, inliers, Ainv, tiles);
+  // The two roundings' offset is the same at every point of a wall at one depth: the residuals cannot show it.
+  if (noise.disparityStep > 0)
+    plane.covariance += roundingOffsetCovariance(plane, sample, inliers, Ainv, noise);
 }
 
 /*!

@@ -14,6 +14,7 @@
 #include <visp3/core/vpMath.h>
 #include <visp3/core/vpThetaUVector.h>
 
+#include <p2pvs/sim/Material.h>
 #include <p2pvs/sim/SimulatedD435.h>
 #include <p2pvs/vision/HoleDetector.h>
 
@@ -85,15 +86,49 @@ struct ApproachNees {
   p2pvs::test::NeesSums sums;
   int beyond = 0; //!< frames beyond the 0.95 quantile of chi-square(5)
   double worst = 0;
+  //! The mouth's error along the wall's normal against its variance there (1 dof): where the plane puts it.
+  double alongNormal = 0;
+  int alongNormalBeyond = 0; //!< frames beyond the 0.95 quantile of chi-square(1)
+  int positionBeyond = 0;    //!< frames whose position NEES is beyond the 0.95 quantile of chi-square(3)
 };
 
-//! Whole-frame detections at 60 views along the approach of config/paper_experiment_full.yaml, one noise draw each.
-ApproachNees approachNees(const p2pvs::D435Settings &settings, bool print)
+//! The 0.95 quantiles of chi-square with 1 and 3 degrees of freedom.
+constexpr double kNees95Of1 = 3.8415, kNees95Of3 = 7.8147;
+
+//! The mouth's NEES along the detected wall's normal (the hole's axis): (e^T n)^2 / (n^T C n).
+double alongTheNormal(const p2pvs::HoleDetection &det, const vpHomogeneousMatrix &cMhTrue)
 {
-  const p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
+  const vpTranslationVector e = det.cMh.getTranslationVector() - cMhTrue.getTranslationVector();
+  double en = 0, var = 0;
+  for (unsigned i = 0; i < 3; ++i) {
+    en += e[i] * det.cMh[i][2];
+    for (unsigned j = 0; j < 3; ++j)
+      var += det.cMh[i][2] * det.covariance[i][j] * det.cMh[j][2];
+  }
+  return en * en / var;
+}
+
+//! Which views the approach is made of, and how each is detected.
+struct Approach {
+  //! Frontal: the camera on the hole's axis, from 1.0 m to 0.4 m, instead of the straight line from the start to
+  //! the goal of the config.
+  bool frontal = false;
+  //! The servo's search window round the true mouth, instead of the whole frame.
+  bool window = false;
+};
+
+//! Detections at 60 views along the approach of config/paper_experiment_full.yaml (settings the D435's, c its scene
+//! and poses), one noise draw each.
+ApproachNees approachNees(const p2pvs::RunSpec &c, const p2pvs::D435Settings &settings, bool print, Approach how = {})
+{
   const p2pvs::D435CameraSpec &d = *p2pvs::d435Of(c);
-  p2pvs::HoleDetectorParams params = p2pvs::servoDetectorParams(c, d);
-  params.searchWindowDiameters = 0; // the whole frame, as the first frame of a run and `p2pvs detect`
+  p2pvs::D435CameraSpec spec = d;
+  spec.d435.settings = settings; // the detector is told the camera's settings, as the servo's is
+  p2pvs::HoleDetectorParams params = p2pvs::servoDetectorParams(c, spec);
+  if (std::getenv("P2PVS_NEES_UNTOLD_STEP")) // as before the detector was told the camera's disparity step
+    params.noise.disparityStep = 0;
+  // The whole frame, as the first frame of a run and `p2pvs detect`; or the servo's window.
+  params.searchWindowDiameters = how.window ? d.searchWindow : 0;
   p2pvs::HoleDetector detector(params);
   p2pvs::SimulatedD435 camera(c.scene, d.d435.camera, settings);
   const p2pvs::CameraIntrinsics intr = p2pvs::intrinsicsOf(d.d435.camera);
@@ -101,9 +136,16 @@ ApproachNees approachNees(const p2pvs::D435Settings &settings, bool print)
   ApproachNees r;
   const int views = 60;
   for (int k = 0; k < views; ++k) {
-    const vpHomogeneousMatrix cMh = alongTheApproach(c.initialCMh, c.desiredCMh, k / (views - 1.0));
+    const double s = k / (views - 1.0);
+    const vpHomogeneousMatrix cMh = how.frontal ? vpHomogeneousMatrix(0, 0, 1.0 - 0.6 * s, 0, 0, 0)
+                                                : alongTheApproach(c.initialCMh, c.desiredCMh, s);
     camera.model().reseed(1000u + static_cast<unsigned>(k));
     camera.capture(c.wMh * cMh.inverse(), cap, false);
+    if (how.window) {
+      p2pvs::HoleDetectorParams p = params;
+      p.expectedPosition = vpColVector(cMh.getTranslationVector());
+      detector.setParams(p);
+    }
     const p2pvs::HoleDetection det = detector.detect(cap.depth.mm, intr);
     if (!det.found)
       continue;
@@ -123,6 +165,22 @@ ApproachNees approachNees(const p2pvs::D435Settings &settings, bool print)
                   std::asin(std::min(1.0, sinTilt)) * 180 / M_PI, 1e3 * vpColVector::dotProd(ev, t),
                   1e3 * vpColVector::dotProd(ev, across), 1e3 * vpColVector::dotProd(ev, wallN));
     }
+    if (print && std::getenv("P2PVS_PRINT_SIGMA")) {
+      // The mouth's error along the wall's normal and in the wall, each beside its standard deviation.
+      const vpTranslationVector e = det.cMh.getTranslationVector() - cMh.getTranslationVector();
+      const vpColVector wallN{det.cMh[0][2], det.cMh[1][2], det.cMh[2][2]}, ev{e[0], e[1], e[2]};
+      vpMatrix C(3, 3);
+      for (unsigned i = 0; i < 3; ++i)
+        for (unsigned j = 0; j < 3; ++j)
+          C[i][j] = det.covariance[i][j];
+      const double alongN = vpColVector::dotProd(ev, wallN);
+      const double sigmaN = std::sqrt(vpColVector::dotProd(wallN, C * wallN));
+      const vpColVector inWall = ev - alongN * wallN;
+      double trace = C[0][0] + C[1][1] + C[2][2] - sigmaN * sigmaN;
+      std::printf("  view %2d: along n %+.3f mm (sigma %.3f), in the wall %.3f mm (sigma %.3f a direction)%s\n", k,
+                  1e3 * alongN, 1e3 * sigmaN, 1e3 * inWall.frobeniusNorm(), 1e3 * std::sqrt(std::max(0.0, trace / 2)),
+                  det.fromWindow ? ", window" : "");
+    }
     if (print)
       std::printf("  view %2d at %.3f m: NEES %7.2f (position %6.2f, axis %6.2f), error %.3f mm; rim %d points, %d on "
                   "the circle (rms %.2f mm), radius %.2f mm, axis from bore %d%s%s\n",
@@ -132,6 +190,10 @@ ApproachNees approachNees(const p2pvs::D435Settings &settings, bool print)
                   det.boreNote.empty() ? "" : ": ", det.boreNote.c_str());
     r.sums.add(n);
     r.beyond += n.all > p2pvs::kNees95Of5;
+    const double alongN = alongTheNormal(det, cMh);
+    r.alongNormal += alongN;
+    r.alongNormalBeyond += alongN > kNees95Of1;
+    r.positionBeyond += n.position > kNees95Of3;
     r.worst = std::max(r.worst, n.all);
   }
   return r;
@@ -149,6 +211,26 @@ void expectConsistent(const ApproachNees &r, const char *what)
   EXPECT_LE(r.beyond, allowed) << what;
 }
 
+/*!
+  Where the axis is the unknown one (the bore looked at and no cylinder found, as in every frontal view here: the
+  bore's side is seen at grazing incidence), the axis's covariance is the search cone's and its NEES next to 0; and
+  the free circle's grid term (rimSystematicPixels) covers a rim seen all round several times over. What the
+  artefacts' terms are about is the mouth along the wall's normal, where the plane puts it: its NEES of 1 dof is
+  held to its mean (0.5 to 2) and the counting rule, and the position's of 3 dof to the counting rule.
+*/
+void expectConsistentAlongTheNormal(const ApproachNees &r, const char *what)
+{
+  const int allowed = beyondTheQuantileAllowed(r.sums.frames);
+  std::printf("  %s, %d frames: along the normal mean NEES %.2f (dof 1), %d beyond its 0.95 quantile; position %.2f "
+              "(3), %d beyond; %d allowed\n",
+              what, r.sums.frames, r.alongNormal / r.sums.frames, r.alongNormalBeyond, r.sums.position / r.sums.frames,
+              r.positionBeyond, allowed);
+  EXPECT_GT(r.alongNormal / r.sums.frames, 0.5) << what;
+  EXPECT_LT(r.alongNormal / r.sums.frames, 2.0) << what;
+  EXPECT_LE(r.alongNormalBeyond, allowed) << what;
+  EXPECT_LE(r.positionBeyond, allowed) << what;
+}
+
 } // namespace
 
 // Before the plane's residual tiles and the free circle's radius term: mean 11.3, worst 64, 14 of 60 beyond the
@@ -156,7 +238,7 @@ void expectConsistent(const ApproachNees &r, const char *what)
 TEST(RenderedNees, AWholeFrameDetectionAlongTheApproachIsConsistent)
 {
   const p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
-  const ApproachNees r = approachNees(p2pvs::d435Of(c)->d435.settings, std::getenv("P2PVS_PRINT_VIEWS") != nullptr);
+  const ApproachNees r = approachNees(c, p2pvs::d435Of(c)->d435.settings, std::getenv("P2PVS_PRINT_VIEWS") != nullptr);
   ASSERT_GE(r.sums.frames, 57);
   expectConsistent(r, "approach");
 }
@@ -168,7 +250,7 @@ TEST(RenderedNees, AlongTheApproachWithFlyingPixelsAndFatteningTheCovarianceGrow
   s.flyingFraction = 0.1;
   s.edgeSmearing = true;
   s.smearRadius = 1;
-  const ApproachNees r = approachNees(s, std::getenv("P2PVS_PRINT_VIEWS") != nullptr);
+  const ApproachNees r = approachNees(c, s, std::getenv("P2PVS_PRINT_VIEWS") != nullptr);
   ASSERT_GE(r.sums.frames, 57);
   expectConsistent(r, "approach, flying 10%, fattening 1 px");
 }
@@ -184,7 +266,110 @@ TEST(RenderedNees, AlongTheApproachWithTheBreakMapsArtefacts)
   s.smearRadius = 1;
   s.disparityStep = 1.0 / 32;
   s.angleNoise = p2pvs::AngleNoise::Nguyen;
-  const ApproachNees r = approachNees(s, std::getenv("P2PVS_PRINT_VIEWS") != nullptr);
+  const ApproachNees r = approachNees(c, s, std::getenv("P2PVS_PRINT_VIEWS") != nullptr);
   ASSERT_GE(r.sums.frames, 57);
   expectConsistent(r, "approach, the break map's artefacts");
+}
+
+namespace
+{
+
+//! The break map's camera (config/break_map.yaml): fattening 1 px, flying pixels 10%, the 1/32 px disparity step and
+//! Nguyen's incidence term.
+p2pvs::D435Settings breakMapCamera(const p2pvs::RunSpec &c)
+{
+  p2pvs::D435Settings s = p2pvs::d435Of(c)->d435.settings;
+  s.flyingFraction = 0.1;
+  s.edgeSmearing = true;
+  s.smearRadius = 1;
+  s.disparityStep = 1.0 / 32;
+  s.angleNoise = p2pvs::AngleNoise::Nguyen;
+  return s;
+}
+
+//! The paper's scene with the wall (its face, bore and chamfer) of a finish.
+p2pvs::RunSpec withFinish(p2pvs::MaterialPreset finish)
+{
+  p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
+  c.scene.wall.material = p2pvs::materialPreset(finish);
+  return c;
+}
+
+} // namespace
+
+// The D4's disparity step alone, on a frontal wall: the wall at one depth keeps the two roundings' mean offset
+// (docs/detector.md#the-depths-two-roundings). Before the detector was told the step: mean NEES 20 to 100.
+TEST(RenderedNees, FrontallyWithTheDisparityStepTheWallsOffsetIsInTheCovariance)
+{
+  const p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
+  p2pvs::D435Settings s = p2pvs::d435Of(c)->d435.settings;
+  s.disparityStep = 1.0 / 32;
+  const ApproachNees r = approachNees(c, s, std::getenv("P2PVS_PRINT_VIEWS") != nullptr, Approach{true, false});
+  ASSERT_GE(r.sums.frames, 57);
+  expectConsistentAlongTheNormal(r, "frontal, 1.0 to 0.4 m, disparity step 1/32 px");
+}
+
+TEST(RenderedNees, FrontallyWithTheBreakMapsArtefacts)
+{
+  const p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
+  const ApproachNees r =
+      approachNees(c, breakMapCamera(c), std::getenv("P2PVS_PRINT_VIEWS") != nullptr, Approach{true, false});
+  ASSERT_GE(r.sums.frames, 57);
+  expectConsistentAlongTheNormal(r, "frontal, the break map's artefacts");
+}
+
+TEST(RenderedNees, InTheWindowAlongTheApproachWithTheBreakMapsArtefacts)
+{
+  const p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
+  const ApproachNees r =
+      approachNees(c, breakMapCamera(c), std::getenv("P2PVS_PRINT_VIEWS") != nullptr, Approach{false, true});
+  ASSERT_GE(r.sums.frames, 57);
+  expectConsistent(r, "window, the break map's artefacts");
+}
+
+TEST(RenderedNees, WithAChamferAlongTheApproachWithTheBreakMapsArtefacts)
+{
+  p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
+  c.scene.holes.at(0).chamfer.width = 0.001;
+  const ApproachNees r = approachNees(c, breakMapCamera(c), std::getenv("P2PVS_PRINT_VIEWS") != nullptr);
+  ASSERT_GE(r.sums.frames, 57);
+  expectConsistent(r, "1 mm chamfer, the break map's artefacts");
+}
+
+// Closed frames: the machined and bead-blasted walls' dropouts closed before the rim is taken (docs/detector.md).
+TEST(RenderedNees, OnMachinedMetalAlongTheApproach)
+{
+  const p2pvs::RunSpec c = withFinish(p2pvs::MaterialPreset::Machined);
+  const ApproachNees r = approachNees(c, p2pvs::d435Of(c)->d435.settings, std::getenv("P2PVS_PRINT_VIEWS") != nullptr);
+  ASSERT_GE(r.sums.frames, 50);
+  expectConsistent(r, "machined, approach");
+}
+
+TEST(RenderedNees, OnMachinedMetalFrontally)
+{
+  const p2pvs::RunSpec c = withFinish(p2pvs::MaterialPreset::Machined);
+  const ApproachNees r = approachNees(c, p2pvs::d435Of(c)->d435.settings, std::getenv("P2PVS_PRINT_VIEWS") != nullptr,
+                                      Approach{true, false});
+  ASSERT_GE(r.sums.frames, 50);
+  expectConsistentAlongTheNormal(r, "machined, frontal");
+}
+
+TEST(RenderedNees, OnBeadBlastedMetalFrontally)
+{
+  const p2pvs::RunSpec c = withFinish(p2pvs::MaterialPreset::BeadBlasted);
+  const ApproachNees r = approachNees(c, p2pvs::d435Of(c)->d435.settings, std::getenv("P2PVS_PRINT_VIEWS") != nullptr,
+                                      Approach{true, false});
+  ASSERT_GE(r.sums.frames, 50);
+  expectConsistentAlongTheNormal(r, "bead-blasted, frontal");
+}
+
+// The whole chain's camera and wall (config/insertion_chain_machined.yaml): machined, a 1 mm chamfer, the break map's
+// artefacts.
+TEST(RenderedNees, OnMachinedMetalWithAChamferAndTheBreakMapsArtefacts)
+{
+  p2pvs::RunSpec c = withFinish(p2pvs::MaterialPreset::Machined);
+  c.scene.holes.at(0).chamfer.width = 0.001;
+  const ApproachNees r = approachNees(c, breakMapCamera(c), std::getenv("P2PVS_PRINT_VIEWS") != nullptr);
+  ASSERT_GE(r.sums.frames, 50);
+  expectConsistent(r, "machined, 1 mm chamfer, the break map's artefacts");
 }

@@ -21,6 +21,13 @@ struct DepthNoiseModel {
   double baseline = d435::kBaseline;      //!< B (m)
   double fx = d435::kDepth848x480.fx;     //!< focal length of the depth stream (px)
   double quantisation = d435::kDepthUnit; //!< depth unit (m); added to thresholds so they never drop below one step
+  /*!
+    The stereo matcher's subpixel step (px) the depth was computed from: the disparity fx B / z rounded to a multiple
+    of it (the D4's 1/32 px) before the depth was written in units of quantisation. The two roundings together leave
+    a wall at one depth a mean offset the noise does not average out; the plane's covariance then carries it
+    (docs/detector.md#the-depths-two-roundings). 0: the depth is rounded to its unit only (the default).
+  */
+  double disparityStep = 0;
 
   double sigma(double z) const { return d435::axialNoise(z, fx, subpixel, baseline); }
 };
