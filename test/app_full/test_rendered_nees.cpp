@@ -115,6 +115,9 @@ struct Approach {
   bool frontal = false;
   //! The servo's search window round the true mouth, instead of the whole frame.
   bool window = false;
+  //! The bore looked at (the cylinder fitted), as on the servo's first frame and every bore_check_every frames; false:
+  //! the wall's normal is the axis and the mouth the circle of the known diameter, as on the servo's other frames.
+  bool bore = true;
 };
 
 //! Detections at 60 views along the approach of config/paper_experiment_full.yaml (settings the D435's, c its scene
@@ -129,6 +132,7 @@ ApproachNees approachNees(const p2pvs::RunSpec &c, const p2pvs::D435Settings &se
     params.noise.disparityStep = 0;
   // The whole frame, as the first frame of a run and `p2pvs detect`; or the servo's window.
   params.searchWindowDiameters = how.window ? d.searchWindow : 0;
+  params.fitBoreAxis = how.bore;
   p2pvs::HoleDetector detector(params);
   p2pvs::SimulatedD435 camera(c.scene, d.d435.camera, settings);
   const p2pvs::CameraIntrinsics intr = p2pvs::intrinsicsOf(d.d435.camera);
@@ -372,4 +376,15 @@ TEST(RenderedNees, OnMachinedMetalWithAChamferAndTheBreakMapsArtefacts)
   const ApproachNees r = approachNees(c, breakMapCamera(c), std::getenv("P2PVS_PRINT_VIEWS") != nullptr);
   ASSERT_GE(r.sums.frames, 50);
   expectConsistent(r, "machined, 1 mm chamfer, the break map's artefacts");
+}
+
+// The servo's frames between two looks at the bore: the wall's normal and the circle of the known diameter, in the
+// window, with the break map's artefacts.
+TEST(RenderedNees, WithTheKnownDiameterInTheWindowAlongTheApproachWithTheBreakMapsArtefacts)
+{
+  const p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
+  const ApproachNees r =
+      approachNees(c, breakMapCamera(c), std::getenv("P2PVS_PRINT_VIEWS") != nullptr, Approach{false, true, false});
+  ASSERT_GE(r.sums.frames, 57);
+  expectConsistent(r, "window, known diameter, the break map's artefacts");
 }

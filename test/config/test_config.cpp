@@ -7,6 +7,7 @@
 
 #include <visp3/core/vpMath.h>
 
+#include <p2pvs/config/DetectConfig.h>
 #include <p2pvs/config/ServoConfig.h>
 
 using p2pvs::ConfigError;
@@ -173,4 +174,22 @@ TEST(ServoConfig, TheD435SearchWindowIsOnByDefaultAndCanBeTurnedOff)
   const p2pvs::RunSpec off =
       p2pvs::loadServoConfig(ConfigNode::loadString(minimal + "camera: {type: d435, search_window: 0}\n", "off")).run;
   EXPECT_EQ(p2pvs::d435Of(off)->searchWindow, 0);
+}
+
+// The detector is told the matcher's disparity step for the covariance (docs/detector.md#the-depths-two-roundings):
+// from the `detector` section for recorded frames, else from the rendered camera's settings.
+TEST(DetectConfig, TheDisparityStepComesFromTheDetectorSectionOrTheRenderedCamera)
+{
+  EXPECT_EQ(p2pvs::loadDetectorParams(ConfigNode::loadString("{}", "d.yaml")).noise.disparityStep, 0.0);
+  EXPECT_EQ(
+      p2pvs::loadDetectorParams(ConfigNode::loadString("{disparity_step: 0.03125}", "d.yaml")).noise.disparityStep,
+      0.03125);
+  EXPECT_THROW(p2pvs::loadDetectorParams(ConfigNode::loadString("{disparity_step: 0.9}", "d.yaml")), ConfigError);
+  const std::string path = testing::TempDir() + "detect_disparity_step.yaml";
+  std::ofstream(path) << "camera: {type: d435, disparity_step: 0.03125}\n";
+  EXPECT_EQ(p2pvs::loadDetectConfigFile(path, std::nullopt).detector.noise.disparityStep, 0.03125);
+  std::ofstream(path) << "camera: {type: d435, disparity_step: 0.03125}\ndetector: {disparity_step: 0}\n";
+  EXPECT_EQ(p2pvs::loadDetectConfigFile(path, std::nullopt).detector.noise.disparityStep, 0.0);
+  std::ofstream(path) << "camera: {type: d435}\n";
+  EXPECT_EQ(p2pvs::loadDetectConfigFile(path, std::nullopt).detector.noise.disparityStep, 0.0);
 }
