@@ -18,6 +18,8 @@ HoleDetectorParams loadDetectorParams(const ConfigNode &d, double defaultDiamete
   }
   p.fitBoreAxis = d.getBool("fit_bore_axis", p.fitBoreAxis);
   p.chamferWidth = d.getDouble("chamfer_width", p.chamferWidth, Bounds::nonNegative(), "m, radial (0: none)");
+  // A recorded frame's matcher step (the D4's 1/32 px), for the covariance (docs/detector.md#the-depths-two-roundings).
+  p.noise.disparityStep = d.getDouble("disparity_step", p.noise.disparityStep, Bounds::range(0, 0.5), "px (0: none)");
   d.finish();
   return p;
 }
@@ -53,6 +55,8 @@ DetectConfig loadDetectConfigFile(const std::string &path, std::optional<unsigne
     c.detector.fattening.jump = c.render.d435.settings.smearJump;
   }
   c.detector.flyingPixels = c.render.d435.settings.flyingFraction > 0;
+  if (!root.childOrEmpty("detector").has("disparity_step"))
+    c.detector.noise.disparityStep = c.render.d435.settings.disparityStep; // the rendered camera's, as the servo's
   c.fixture = readFixture(root);
   // No root.finish(): the servo's keys belong to the servo.
   return c;
