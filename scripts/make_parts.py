@@ -508,7 +508,7 @@ SERVO = """{header}# p2pvs servo config/parts/{name}_servo.yaml --out out/{name}
 duration: 6.0               # the time-optimal bound from the campaign's starts is 2 to 3 s (docs/parts.md)
 start_delay: 0.5
 """ + SERVO_AND_POSES + """robot: kinematic
-camera: d435
+camera: {camera}
 {scene}  floor: {{enabled: false}}  # seen beside the part or through its holes the floor defeats the detector (docs/parts.md)
 campaign:
   runs: 100
@@ -548,6 +548,11 @@ fixture:                    # the part is believed a little off where it is; the
 
 CHAIN_PARTS = ("flange",)
 
+# The servo's camera: the bosses' faces curve off the one wall plane the detector fits within its default window of 3
+# hole diameters; a window of 1.5 keeps to the mouth's neighbourhood (docs/parts.md#the-bosss-bore-axis).
+SERVO_CAMERA = {"boss_r150": "{type: d435, search_window: 1.5}  # the face curves: docs/parts.md#the-bosss-bore-axis",
+                "boss_r50": "{type: d435, search_window: 1.5}  # the face curves: docs/parts.md#the-bosss-bore-axis"}
+
 
 def main(argv):
     args = [a for a in argv[1:] if not a.startswith("--")]
@@ -567,7 +572,8 @@ def main(argv):
             scene = SCENE.format(name=name, target=target, holes=holes_yaml)
             for suffix, template in (("", RENDER), ("_scan", SCAN), ("_servo", SERVO)):
                 with open(os.path.join(out, name + suffix + ".yaml"), "w") as f:
-                    f.write(template.format(header=header, name=name, scene=scene))
+                    f.write(template.format(header=header, name=name, scene=scene,
+                                            camera=SERVO_CAMERA.get(name, "d435")))
             if name in CHAIN_PARTS:
                 chain_scene = scene.replace("    pose: [0, 0, 0, 0, 0, 0]  # wMp: the part in the world",
                                             "    pose: [2.2, 0, 0.6, -90, 0, -90]  # wMp: the part in the world")

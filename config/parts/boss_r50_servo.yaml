@@ -21,7 +21,7 @@ poses:
   desired_cMh: [0, 0.15, 0.4, 0, 0, 0]      # the stand-off: 0.4 m in front of the target's mouth
   cMt: [0, 0.15, 0, 0, 0, 0]                # the tool on the camera's side, its axis 0.15 m beside the optical axis
 robot: kinematic
-camera: d435
+camera: {type: d435, search_window: 1.5}  # the face curves: docs/parts.md#the-bosss-bore-axis
 scene:
   part:
     mesh: boss_r50.stl          # beside this file
