@@ -7,14 +7,16 @@
 //
 //   sweep_hole_priors [--part flange|plate | --config PART.yaml] [--frames N] [--min-fraction f] [--max-fraction f]
 //                     [--seed s] [--bound actual|max] [--window k] [--csv file] [--overlay DIR]
-//                     [--bore-min-points n]
+//                     [--bore-min-points n] [--offset l]
 //
 // --part: the analytic stand-ins on the renderer's wall (test/vision/support/PartLayouts.h); --config: a part from CAD
 // with its declared holes (a render config with scene.part, e.g. config/parts/flange.yaml). --window: the detector's
 // search window (HoleDetectorParams::searchWindowDiameters, centred on the target's prediction; 0, the default: the
 // whole frame). --bore-min-points: HoleDetectorParams::boreMinPoints (the bore's cylinder is fitted on at least
 // that many points, half of them on its side; default the detector's). A part with one hole (the bosses) has no
-// neighbour: its fraction is of 10 mm.
+// neighbour: its fraction is of 10 mm. --offset: the camera's distance from the hole's axis before it turns (m, 0 by
+// default: the mouth seen along its axis); the chain's camera, 0.15 m off the tool's axis, sees the target's mouth at
+// its goal from 0.15 m off the axis.
 //
 // Prints one line per target and the totals; --csv writes one row per frame; --overlay writes, for each target, its
 // first frame and its first frame of each other verdict as depth panels with the openings and the priors drawn
@@ -53,7 +55,7 @@ namespace
       stderr,
       "sweep_hole_priors: %s\nusage: sweep_hole_priors [--part flange|plate | --config PART.yaml] [--frames N] "
       "[--min-fraction f] [--max-fraction f] [--seed s] [--bound actual|max] [--window k] [--csv file] "
-      "[--overlay DIR] [--bore-min-points n]\n",
+      "[--overlay DIR] [--bore-min-points n] [--offset l]\n",
       why);
   std::exit(2);
 }
@@ -90,7 +92,7 @@ void print(const char *what, const Counts &c)
 int main(int argc, char **argv)
 {
   std::string part = "flange", csvPath, bound = "actual", overlayDir, config;
-  double window = 0;
+  double window = 0, offset = 0;
   int boreMinPoints = HoleDetectorParams{}.boreMinPoints;
   int frames = 100;
   double minFraction = 0, maxFraction = 0.4;
@@ -122,6 +124,8 @@ int main(int argc, char **argv)
       window = std::atof(v);
     else if (a == "--bore-min-points")
       boreMinPoints = std::atoi(v);
+    else if (a == "--offset")
+      offset = std::atof(v);
     else
       usage(("unknown option " + a).c_str());
   }
@@ -184,7 +188,7 @@ int main(int argc, char **argv)
     std::map<std::string, bool> drawn; // the verdicts of this target already written as overlays
     while (k < frames) {
       const double d = distance(rng), theta = angle(rng), phi = angle(rng), f = fraction(rng), a = turn(rng);
-      const vpHomogeneousMatrix hMc = scanPose(d, 0, theta, phi);
+      const vpHomogeneousMatrix hMc = scanPose(d, offset, theta, phi);
       SyntheticHole probe; // the target's mouth in its own frame, for the in-view check
       probe.radius = 0.5 * layout[target].diameter;
       if (!holeInView(probe, hMc, K))

@@ -70,7 +70,7 @@ PartPriorSource partPriorSource(const Scene &scene, const vpHomogeneousMatrix &w
     // A part declares its holes in its own frame, and its target.
     wMp = scene.part->wMp;
     for (const PartHole &h : scene.part->holes)
-      p.holes.push_back({h.pMh, h.diameter, h.name});
+      p.holes.push_back({h.pMh, h.diameter, h.name, h.through ? 0.0 : h.depth, h.chamferWidth, h.chamferDepth});
     p.target = scene.part->target;
   } else {
     // The analytic wall: its holes in the wall's frame, the target the one at wMhTarget.
@@ -102,6 +102,9 @@ HolePriors holePriorsAt(const PartPriorSource &source, const vpHomogeneousMatrix
       p.centreCovariance *= source.cameraSigma * source.cameraSigma;
     }
     p.name = h.name;
+    p.depth = h.depth;
+    p.chamferWidth = h.chamferWidth;
+    p.chamferDepth = h.chamferDepth;
     priors.holes.push_back(p);
   }
   return priors;

@@ -16,6 +16,7 @@ add_library(p2pvs_vision
   HoleDetector.cpp
   DetectionNees.cpp
   TargetChoice.cpp
+  BlindBoreRim.cpp
 )
 target_include_directories(p2pvs_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(p2pvs_vision SYSTEM PUBLIC ${VISP_INCLUDE_DIRS})

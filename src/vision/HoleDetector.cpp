@@ -8,6 +8,7 @@
 
 #include <pcl/console/print.h>
 
+#include "BlindBoreRim.h"
 #include "BoreAxis.h"
 #include "DepthCloud.h"
 #include "DetectionCovariance.h"
@@ -28,7 +29,8 @@ struct HoleDetector::Impl {
   std::vector<PixelClass> labels;
   std::vector<std::uint32_t> scratch; // the wall dropouts' closing
   std::vector<RimPoint> rim;
-  std::vector<RimPoint> edgeRim; // the rim's points on their pixel edges only (a blind bore's shallow bottom)
+  std::vector<RimPoint> edgeRim;  // the rim's points on their pixel edges only (a blind bore's shallow bottom)
+  std::vector<RimPoint> blindRim; // the rim with a declared blind bore's bottom taken to its lip (BlindBoreRim.h)
 
   HoleDetection run(const Cloud &in, const CameraIntrinsics &K, const HoleDetectorParams &active);
   //! The window first when there is one, then the full frame if the window held no hole. cloudOf(window, Kw)
@@ -171,6 +173,35 @@ const Cloud &crop(const Cloud &in, const PixelWindow &w, Cloud &out)
   return out;
 }
 
+//! With priors, the declared hole whose predicted mouth is nearest the cluster's rim, when it is a blind bore of
+//! declared depth whose predicted axis is within 5 deg of the wall's normal (a bore drilled at an angle has its own
+//! mouth, MouthAcrossBore.h); none otherwise.
+std::optional<std::size_t> declaredBlindBore(const HoleDetectorParams &p, const WallPlane &plane,
+                                             const std::vector<RimPoint> &rim, const std::vector<int> &cluster)
+{
+  if (!p.priors || cluster.empty())
+    return std::nullopt;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (int i : cluster)
+    mean += rim[static_cast<std::size_t>(i)].onEdge;
+  mean /= static_cast<double>(cluster.size());
+  std::optional<std::size_t> nearest;
+  double best = 0;
+  for (std::size_t k = 0; k < p.priors->holes.size(); ++k) {
+    const vpHomogeneousMatrix &M = p.priors->holes[k].cMh;
+    const double d = (Eigen::Vector3d(M[0][3], M[1][3], M[2][3]) - mean).norm();
+    if (!nearest || d < best) {
+      nearest = k;
+      best = d;
+    }
+  }
+  const HolePrior &h = p.priors->holes[*nearest];
+  const double cosTilt = std::abs(h.cMh[0][2] * plane.n.x() + h.cMh[1][2] * plane.n.y() + h.cMh[2][2] * plane.n.z());
+  if (!(h.depth > 0) || cosTilt < std::cos(5 * M_PI / 180))
+    return std::nullopt;
+  return nearest;
+}
+
 } // namespace
 
 template <typename CloudOf> HoleDetection HoleDetector::Impl::search(const CameraIntrinsics &K, CloudOf &&cloudOf)
@@ -258,7 +289,30 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
     return false;
   };
   bool edgeRimMade = false;
+  std::optional<std::size_t> blindRimOf; // the declared hole blindRim was made for
   for (const auto &cluster : clusters) {
+    // With priors, a rim nearest a declared blind bore seen along its axis is fitted first with its bottom taken to
+    // the lip (BlindBoreRim.h, docs/detector.md#a-blind-bores-bottom); if that fits no gate, as any other rim.
+    if (const std::optional<std::size_t> blind = declaredBlindBore(active, *plane, rim, cluster)) {
+      if (blindRimOf != blind) {
+        blindBoreRim(rim, *plane, active, active.priors->holes[*blind], blindRim);
+        blindRimOf = blind;
+      }
+      RimFit fit = fitRimCircle(blindRim, cluster, *plane, K, active);
+      if (fit.circle && fitsAnyGate(*fit.circle)) {
+        const RimCircle &c = *fit.circle;
+        bool merged = false;
+        for (Opening &h : holes)
+          if ((h.circle.centre - c.centre).norm() < h.circle.radius) {
+            if (c.inliers > h.circle.inliers)
+              h = {c, &cluster, &blindRim};
+            merged = true;
+          }
+        if (!merged)
+          holes.push_back({c, &cluster, &blindRim});
+        continue;
+      }
+    }
     RimFit fit = fitRimCircle(rim, cluster, *plane, K, active, priorFirst);
     if (priorFirst && !fit.circle)
       fit = fitRimCircle(rim, cluster, *plane, K, active);

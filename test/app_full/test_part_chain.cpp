@@ -101,3 +101,12 @@ TEST(PartChain, OnTheTopBoltWhoseWindowThePartsEdgeCrossesTheAxisIsWithinFiveHun
   // 0.057 deg off, 0.1 mm never reached (docs/parts.md, "Why the upper bolts were off").
   expectTheChainEndsOnTheHole("bolt7");
 }
+
+TEST(PartChain, OnTheBlindCentreBoreTheBottomSeenBehindTheLipDoesNotPullTheMouthIn)
+{
+  // The centre: a 50 mm bore 12 mm deep with a 1 x 45 deg chamfer. Seen from the camera, 0.15 m off the tool's axis,
+  // its flat bottom shows behind the near lip within the bore-side depth gate; fitted on its pixel edges instead
+  // (the fallback for a rim that fits no gate) the far side's edges lie up the far wall, and the chain ended 0.70 mm
+  // off laterally (docs/parts.md, "The centre bore"). The declared depth tells the bottom from the side.
+  expectTheChainEndsOnTheHole("centre");
+}

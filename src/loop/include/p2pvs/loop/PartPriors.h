@@ -34,6 +34,9 @@ struct DeclaredHole {
   vpHomogeneousMatrix pMh; //!< origin at the mouth's centre, z_h into the part
   double diameter = 0;     //!< m
   std::string name;        //!< for messages
+  double depth = 0;        //!< a blind bore's depth to its bottom (m); 0: through
+  double chamferWidth = 0; //!< the entry chamfer's radial width (m)
+  double chamferDepth = 0; //!< and its depth (m)
 };
 
 //! What the sensors predict the holes from: the part's holes, its believed pose and the fixture's tolerance.

@@ -28,6 +28,10 @@ struct HolePrior {
   //! 3x3 covariance of the predicted mouth centre in the camera frame (m^2), on top of centreBound; 0x0: none.
   vpMatrix centreCovariance;
   std::string name; //!< for messages ("bolt 3"); may be empty
+  //! A blind bore's declared depth, from the mouth's centre to the bottom along z_h (m); 0: through, or not known.
+  double depth = 0;
+  double chamferWidth = 0; //!< the declared entry chamfer's radial width (m); 0: none
+  double chamferDepth = 0; //!< and its depth along z_h (m)
 };
 
 /*!
