@@ -325,3 +325,53 @@ TEST(HolePriorsAnalytic, AShallowBlindBoresRimIsTakenOnItsPixelEdges)
   EXPECT_GE(small, seeds / 2); // the failure this is about
   EXPECT_EQ(right, seeds);
 }
+
+TEST(HolePriorsAnalytic, ABlindBoreSeenOffItsAxisIsFittedOnItsSideNotItsBottom)
+{
+  // The flange's centre as the chain's camera sees it at its goal (docs/detector.md#a-blind-bores-bottom): 0.15 m off
+  // the axis, the flat bottom 12 mm down lands some 3 mm inside the near side's edge and the far side's edges lie up
+  // its wall, inside the mouth. The bore's declared depth tells the bottom from the side.
+  SyntheticHole h;
+  h.depth = 0.012;
+  const SyntheticScene scene{{h}};
+  const CameraIntrinsics K;
+  const vpHomogeneousMatrix wMc = scanPose(0.4, 0.15, 0, 0);
+  const vpHomogeneousMatrix cMh = wMc.inverse() * holePose(h);
+  ASSERT_TRUE(holeInView(h, wMc, K));
+  HolePriors priors = layoutPriors({{0, 0, 0.05, "centre"}}, 0, vpHomogeneousMatrix(),
+                                   vpHomogeneousMatrix(0.002, 0, 0, 0, 0, 0), wMc, 0.005, 0);
+  HoleDetectorParams through, blind;
+  through.priors = priors;
+  priors.holes[0].depth = h.depth;
+  blind.priors = priors;
+  // The lateral error, in the wall's plane: the bias is across the axis.
+  const auto lateral = [&](const HoleDetection &d) {
+    const vpHomogeneousMatrix e = cMh.inverse() * d.cMh;
+    return std::hypot(e[0][3], e[1][3]);
+  };
+  int worseWithout = 0, within = 0;
+  const int seeds = 10;
+  double worst = 0;
+  for (std::uint32_t seed = 1; seed <= seeds; ++seed) {
+    SensorEffects e;
+    e.seed = seed;
+    const auto depth = renderDepth(scene, wMc, K, e);
+    const HoleDetection old = HoleDetector(through).detect(depth, K);
+    const HoleDetection d = HoleDetector(blind).detect(depth, K);
+    if (!d.found) {
+      ADD_FAILURE() << "seed " << seed << ": " << d.reason;
+      continue;
+    }
+    // Without the depth, as before it was declared: refused (the free circle too small for the diameter gate), or
+    // a circle pulled towards the camera by more than the chain's 0.1 mm.
+    worseWithout += !old.found || lateral(old) > 0.1e-3;
+    // One frame's detection, not the filter's end: within twice the chain's 0.1 mm, for the grid's pattern.
+    within += lateral(d) <= 0.2e-3;
+    worst = std::max(worst, lateral(d));
+  }
+  std::printf("blind bore off its axis: without its depth refused or over 0.1 mm off in %d of %d frames; with it "
+              "within 0.2 mm in %d, worst %.3f mm\n",
+              worseWithout, seeds, within, 1e3 * worst);
+  EXPECT_GE(worseWithout, seeds / 2); // the failure this is about
+  EXPECT_EQ(within, seeds);
+}
