@@ -288,28 +288,32 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
         return true;
     return false;
   };
+  // One hole's rim split in two clusters must not count twice.
+  const auto addOpening = [&](const RimCircle &c, const std::vector<int> &cluster,
+                              const std::vector<RimPoint> *points) {
+    bool merged = false;
+    for (Opening &h : holes)
+      if ((h.circle.centre - c.centre).norm() < h.circle.radius) {
+        if (c.inliers > h.circle.inliers)
+          h = {c, &cluster, points};
+        merged = true;
+      }
+    if (!merged)
+      holes.push_back({c, &cluster, points});
+  };
   bool edgeRimMade = false;
   std::optional<std::size_t> blindRimOf; // the declared hole blindRim was made for
   for (const auto &cluster : clusters) {
-    // With priors, a rim nearest a declared blind bore seen along its axis is fitted first with its bottom taken to
-    // the lip (BlindBoreRim.h, docs/detector.md#a-blind-bores-bottom); if that fits no gate, as any other rim.
+    // With priors, a rim nearest a declared blind bore drilled along the wall's normal is fitted first with its bottom
+    // taken to the lip (BlindBoreRim.h, docs/detector.md#a-blind-bores-bottom); if that fits no gate, as any other.
     if (const std::optional<std::size_t> blind = declaredBlindBore(active, *plane, rim, cluster)) {
       if (blindRimOf != blind) {
         blindBoreRim(rim, *plane, active, active.priors->holes[*blind], blindRim);
         blindRimOf = blind;
       }
-      RimFit fit = fitRimCircle(blindRim, cluster, *plane, K, active);
+      const RimFit fit = fitRimCircle(blindRim, cluster, *plane, K, active);
       if (fit.circle && fitsAnyGate(*fit.circle)) {
-        const RimCircle &c = *fit.circle;
-        bool merged = false;
-        for (Opening &h : holes)
-          if ((h.circle.centre - c.centre).norm() < h.circle.radius) {
-            if (c.inliers > h.circle.inliers)
-              h = {c, &cluster, &blindRim};
-            merged = true;
-          }
-        if (!merged)
-          holes.push_back({c, &cluster, &blindRim});
+        addOpening(*fit.circle, cluster, &blindRim);
         continue;
       }
     }
@@ -343,17 +347,7 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
       }
       continue;
     }
-    const std::optional<RimCircle> &c = fit.circle;
-    // One hole's rim split in two clusters must not count twice.
-    bool merged = false;
-    for (Opening &h : holes)
-      if ((h.circle.centre - c->centre).norm() < h.circle.radius) {
-        if (c->inliers > h.circle.inliers)
-          h = {*c, &cluster, points};
-        merged = true;
-      }
-    if (!merged)
-      holes.push_back({*c, &cluster, points});
+    addOpening(*fit.circle, cluster, points);
   }
   if (holes.empty()) {
     return failed(HoleDetectionFailure::NoHoleSizedOpening, std::to_string(clusters.size()) + " rim clusters" +
