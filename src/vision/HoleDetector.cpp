@@ -497,6 +497,13 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
     // fattened edge opposite the stereo shadow): the centre moved by about as much, which the fit cannot see.
     const double x = mouth.radiusExcess;
     S.topLeftCorner<3, 3>() += x * x * (Eigen::Matrix3d::Identity() - plane->n * plane->n.transpose());
+    if (mouth.radiusPinned && (active.fattening.radiusPixels > 0 || active.flyingPixels)) {
+      // Held to the known radius, a rim that the camera's edge artefacts (undone or gated, never exactly) left
+      // ragged on one side hides its distortion from the radius: its centre moves by up to the rim's spread, which
+      // the fit, taking the residuals as independent, divides by the points' number (docs/detector.md).
+      S.topLeftCorner<3, 3>() +=
+          0.5 * mouth.rms * mouth.rms * (Eigen::Matrix3d::Identity() - plane->n * plane->n.transpose());
+    }
   }
   if (dropouts.closed && mouth.inliers > 0) {
     // A closed wall's rim is ragged where few of its pixels were measured, and the raggedness is shared by the rim

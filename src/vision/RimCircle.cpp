@@ -251,12 +251,14 @@ RimFit fitRimCircle(const std::vector<RimPoint> &rim, const std::vector<int> &cl
     if (centre.allFinite() && std::isfinite(radius) && radius >= rMin && radius <= rMax &&
         (centre - centre2).norm() < threshold) {
       const auto before = support(centre2, c.radius), after = support(centre, radius);
-      if (after.second < before.second || after.first < 0.95 * before.first) {
+      const bool kept = !(after.second < before.second || after.first < 0.95 * before.first);
+      if (!kept) {
         centre = centre2;
         radius = c.radius;
       }
       centre2 = centre;
       c.radius = radius;
+      c.radiusPinned = kept && priorWeight > 0;
     }
   }
   c.centre = origin + centre2.x() * e1 + centre2.y() * e2;

@@ -31,6 +31,8 @@ struct RimCircle {
   //! How far the consensus circle's radius is off the expected one beyond twice its spread (m): a rim eroded or
   //! grown on one side (fattening where the other side is in the stereo shadow) moves the centre about as much.
   double radiusExcess = 0;
+  //! The refined radius was weighed against the expected one (radiusPrior, and the consensus circle agreed with it).
+  bool radiusPinned = false;
   float umin = 0, umax = 0, vmin = 0, vmax = 0; //!< image box of the rim
 };
 
