@@ -105,6 +105,7 @@ HolePriors holePriorsAt(const PartPriorSource &source, const vpHomogeneousMatrix
     p.depth = h.depth;
     p.chamferWidth = h.chamferWidth;
     p.chamferDepth = h.chamferDepth;
+    p.axisBound = source.toleranceRotation;
     priors.holes.push_back(p);
   }
   return priors;

@@ -415,9 +415,13 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
     // mouth, a cut of the bore's known profile by the part's surface (ProfileAxis.h), started from the prior's axis.
     std::optional<Eigen::Vector3d> declaredTilt;
     if (!bore && active.priors && active.mouthProfileAxis) {
-      const vpHomogeneousMatrix &cMt = active.priors->holes[active.priors->target].cMh;
+      const HolePrior &target = active.priors->holes[active.priors->target];
+      const vpHomogeneousMatrix &cMt = target.cMh;
       const Eigen::Vector3d priorAxis(cMt[0][2], cMt[1][2], cMt[2][2]);
-      if (std::acos(std::clamp(priorAxis.dot(plane->n), -1.0, 1.0)) > active.boreMinTiltDeg * M_PI / 180.0)
+      // Tilted even with the part turned by its whole rotation tolerance: a straight hole of a part believed a few
+      // degrees off is not taken for a tilted one.
+      if (std::acos(std::clamp(priorAxis.dot(plane->n), -1.0, 1.0)) >
+          active.boreMinTiltDeg * M_PI / 180.0 + target.axisBound)
         declaredTilt = priorAxis;
     }
     if (declaredTilt) {

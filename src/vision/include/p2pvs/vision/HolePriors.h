@@ -32,6 +32,8 @@ struct HolePrior {
   double depth = 0;
   double chamferWidth = 0; //!< the declared entry chamfer's radial width (m); 0: none
   double chamferDepth = 0; //!< and its depth along z_h (m)
+  //! How far the predicted axis may be turned off the true one (rad): the fixture's rotation tolerance.
+  double axisBound = 0;
 };
 
 /*!
