@@ -16,14 +16,8 @@ import math
 import os
 import sys
 
-
-def rot(a, b, c):
-    """R = Rz(a) Ry(b) Rx(c), degrees (KUKA's convention, as log.csv writes poses)."""
-    a, b, c = (math.radians(v) for v in (a, b, c))
-    ca, sa, cb, sb, cc, sc = math.cos(a), math.sin(a), math.cos(b), math.sin(b), math.cos(c), math.sin(c)
-    return [[ca * cb, ca * sb * sc - sa * cc, ca * sb * cc + sa * sc],
-            [sa * cb, sa * sb * sc + ca * cc, sa * sb * cc - ca * sc],
-            [-sb, cb * sc, cb * cc]]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from part_chain import rot  # noqa: E402  (one Rz Ry Rx for both scripts)
 
 
 def axis_of(R):
