@@ -8,6 +8,7 @@ add_library(p2pvs_vision
   WallPlane.cpp
   DepthRounding.cpp
   WallPull.cpp
+  RimSectorCovariance.cpp
   RimExtraction.cpp
   RimCircle.cpp
   MouthAcrossBore.cpp

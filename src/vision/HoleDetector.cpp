@@ -12,6 +12,7 @@
 #include "BoreAxis.h"
 #include "DepthCloud.h"
 #include "DetectionCovariance.h"
+#include "RimSectorCovariance.h"
 #include "HolePose.h"
 #include "MouthAcrossBore.h"
 #include "PixelFootprint.h"
@@ -499,7 +500,12 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
   } else if (!d.mouthFromBore) {
     // A rim of another radius than the hole's, beyond the fit's spread, was eroded or grown on one side (a
     // fattened edge opposite the stereo shadow): the centre moved by about as much, which the fit cannot see.
-    const double x = mouth.radiusExcess;
+    // With the camera's edge artefacts declared, a free radius off the hole's is that distortion itself, not noise
+    // about it: the whole of it, as for the free circle above.
+    const bool edgeArtefacts = active.fattening.radiusPixels > 0 || active.flyingPixels;
+    const double x = edgeArtefacts && !mouth.radiusPinned && active.expectedDiameter > 0
+                         ? mouth.radius - active.expectedDiameter / 2
+                         : mouth.radiusExcess;
     S.topLeftCorner<3, 3>() += x * x * (Eigen::Matrix3d::Identity() - plane->n * plane->n.transpose());
     if (mouth.radiusPinned && (active.fattening.radiusPixels > 0 || active.flyingPixels)) {
       // Held to the known radius, a rim that the camera's edge artefacts (undone or gated, never exactly) left
@@ -508,6 +514,11 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
       S.topLeftCorner<3, 3>() +=
           0.5 * mouth.rms * mouth.rms * (Eigen::Matrix3d::Identity() - plane->n * plane->n.transpose());
     }
+  }
+  if (!d.mouthFromBore && (active.fattening.radiusPixels > 0 || active.flyingPixels)) {
+    // The camera's edge artefacts leave the rim ragged over runs of points, not point by point (RimSectorCovariance.h).
+    S.topLeftCorner<3, 3>() +=
+        rimSectorCovariance(*holes[best].points, *holes[best].rim, plane->n, mouth, active.circleThresholdPixels);
   }
   if (dropouts.closed && mouth.inliers > 0) {
     // A closed wall's rim is ragged where few of its pixels were measured, and the raggedness is shared by the rim
