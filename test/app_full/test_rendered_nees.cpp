@@ -203,9 +203,26 @@ ApproachNees approachNees(const p2pvs::RunSpec &c, const p2pvs::D435Settings &se
   return r;
 }
 
-void expectConsistent(const ApproachNees &r, const char *what)
+/*!
+  The views beyond a 0.95 quantile a row is held to: allowed, or when negative the counting rule
+  (beyondTheQuantileAllowed, 9 of 60). Where the covariance now holds, a row is held to issue 24's acceptance, at
+  most 5% of its views beyond (3 of 60: the mean count when the covariance is right). The frames are seeded, so this
+  is a fixed set's bound, not a probability: a change that moves one more view beyond fails it.
+*/
+int allowedOf(const ApproachNees &r, int allowed)
 {
-  const int allowed = beyondTheQuantileAllowed(r.sums.frames);
+  return allowed >= 0 ? allowed : beyondTheQuantileAllowed(r.sums.frames);
+}
+
+//! The issue's bound, 5% of the views, rounded down.
+int fivePercentOf(int frames)
+{
+  return frames / 20;
+}
+
+void expectConsistent(const ApproachNees &r, const char *what, int allowed = -1)
+{
+  allowed = allowedOf(r, allowed);
   std::printf("  %s, %d whole frames: mean NEES %.2f (dof 5), position %.2f (3), axis %.2f (2); %d beyond the 0.95 "
               "quantile (%d allowed), worst %.1f\n",
               what, r.sums.frames, r.sums.all / r.sums.frames, r.sums.position / r.sums.frames,
@@ -220,11 +237,11 @@ void expectConsistent(const ApproachNees &r, const char *what)
   bore's side is seen at grazing incidence), the axis's covariance is the search cone's and its NEES next to 0; and
   the free circle's grid term (rimSystematicPixels) covers a rim seen all round several times over. What the
   artefacts' terms are about is the mouth along the wall's normal, where the plane puts it: its NEES of 1 dof is
-  held to its mean (0.5 to 2) and the counting rule, and the position's of 3 dof to the counting rule.
+  held to its mean (0.5 to 2) and the views' bound (allowedOf), and the position's of 3 dof to the same bound.
 */
-void expectConsistentAlongTheNormal(const ApproachNees &r, const char *what)
+void expectConsistentAlongTheNormal(const ApproachNees &r, const char *what, int allowed = -1)
 {
-  const int allowed = beyondTheQuantileAllowed(r.sums.frames);
+  allowed = allowedOf(r, allowed);
   std::printf("  %s, %d frames: along the normal mean NEES %.2f (dof 1), %d beyond its 0.95 quantile; position %.2f "
               "(3), %d beyond; %d allowed\n",
               what, r.sums.frames, r.alongNormal / r.sums.frames, r.alongNormalBeyond, r.sums.position / r.sums.frames,
@@ -235,57 +252,59 @@ void expectConsistentAlongTheNormal(const ApproachNees &r, const char *what)
   EXPECT_LE(r.positionBeyond, allowed) << what;
 }
 
-} // namespace
+//! Which NEES a row is held to.
+enum class Held {
+  FiveDof,        //!< the 5-dof NEES (expectConsistent)
+  AlongTheNormal, //!< the mouth along the wall's normal and the position (expectConsistentAlongTheNormal)
+};
 
-// Before the plane's residual tiles and the free circle's radius term: mean 11.3, worst 64, 14 of 60 beyond the
-// quantile (docs/detector.md#checked-against-the-truth).
-TEST(RenderedNees, AWholeFrameDetectionAlongTheApproachIsConsistent)
+//! What one row of the approach tests checks.
+struct Row {
+  Approach how;
+  int minFrames = 57; //!< views that must be detected of 60
+  Held held = Held::FiveDof;
+  bool fivePercent = true; //!< held to 5% of its views beyond; false: to the counting rule
+};
+
+//! One row: the 60 views of c's approach with the camera settings s, detected as row.how says, checked as it says.
+void checkRow(const p2pvs::RunSpec &c, const p2pvs::D435Settings &s, const Row &row, const char *what)
 {
-  const p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
-  const ApproachNees r = approachNees(c, p2pvs::d435Of(c)->d435.settings, std::getenv("P2PVS_PRINT_VIEWS") != nullptr);
-  ASSERT_GE(r.sums.frames, 57);
-  expectConsistent(r, "approach");
+  const ApproachNees r = approachNees(c, s, std::getenv("P2PVS_PRINT_VIEWS") != nullptr, row.how);
+  ASSERT_GE(r.sums.frames, row.minFrames) << what;
+  const int allowed = row.fivePercent ? fivePercentOf(r.sums.frames) : -1;
+  if (row.held == Held::FiveDof)
+    expectConsistent(r, what, allowed);
+  else
+    expectConsistentAlongTheNormal(r, what, allowed);
 }
 
-TEST(RenderedNees, AlongTheApproachWithFlyingPixelsAndFatteningTheCovarianceGrowsWithTheError)
+//! The paper's scene and camera (config/paper_experiment_full.yaml).
+p2pvs::RunSpec paperScene()
 {
-  const p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
-  p2pvs::D435Settings s = p2pvs::d435Of(c)->d435.settings;
+  return p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
+}
+
+//! The camera's settings of c.
+p2pvs::D435Settings cameraOf(const p2pvs::RunSpec &c)
+{
+  return p2pvs::d435Of(c)->d435.settings;
+}
+
+//! The paper's camera with flying pixels (10%) and a 1 px fattening.
+p2pvs::D435Settings flyingAndFattening(const p2pvs::RunSpec &c)
+{
+  p2pvs::D435Settings s = cameraOf(c);
   s.flyingFraction = 0.1;
   s.edgeSmearing = true;
   s.smearRadius = 1;
-  const ApproachNees r = approachNees(c, s, std::getenv("P2PVS_PRINT_VIEWS") != nullptr);
-  ASSERT_GE(r.sums.frames, 57);
-  expectConsistent(r, "approach, flying 10%, fattening 1 px");
+  return s;
 }
-
-// The break map's camera (docs/breakmap.md): fattening 1 px, flying pixels 10%, the D4's 1/32 px disparity step and
-// Nguyen's incidence term, along the approach.
-TEST(RenderedNees, AlongTheApproachWithTheBreakMapsArtefacts)
-{
-  const p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
-  p2pvs::D435Settings s = p2pvs::d435Of(c)->d435.settings;
-  s.flyingFraction = 0.1;
-  s.edgeSmearing = true;
-  s.smearRadius = 1;
-  s.disparityStep = 1.0 / 32;
-  s.angleNoise = p2pvs::AngleNoise::Nguyen;
-  const ApproachNees r = approachNees(c, s, std::getenv("P2PVS_PRINT_VIEWS") != nullptr);
-  ASSERT_GE(r.sums.frames, 57);
-  expectConsistent(r, "approach, the break map's artefacts");
-}
-
-namespace
-{
 
 //! The break map's camera (config/break_map.yaml): fattening 1 px, flying pixels 10%, the 1/32 px disparity step and
 //! Nguyen's incidence term.
 p2pvs::D435Settings breakMapCamera(const p2pvs::RunSpec &c)
 {
-  p2pvs::D435Settings s = p2pvs::d435Of(c)->d435.settings;
-  s.flyingFraction = 0.1;
-  s.edgeSmearing = true;
-  s.smearRadius = 1;
+  p2pvs::D435Settings s = flyingAndFattening(c);
   s.disparityStep = 1.0 / 32;
   s.angleNoise = p2pvs::AngleNoise::Nguyen;
   return s;
@@ -294,97 +313,104 @@ p2pvs::D435Settings breakMapCamera(const p2pvs::RunSpec &c)
 //! The paper's scene with the wall (its face, bore and chamfer) of a finish.
 p2pvs::RunSpec withFinish(p2pvs::MaterialPreset finish)
 {
-  p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
+  p2pvs::RunSpec c = paperScene();
   c.scene.wall.material = p2pvs::materialPreset(finish);
   return c;
 }
 
+//! The paper's scene with a 1 mm chamfer on the hole's mouth.
+p2pvs::RunSpec withAChamfer(p2pvs::RunSpec c)
+{
+  c.scene.holes.at(0).chamfer.width = 0.001;
+  return c;
+}
+
+constexpr Approach kAlong{}, kFrontal{true, false}, kWindow{false, true}, kWindowKnownDiameter{false, true, false};
+
 } // namespace
+
+// Before the plane's residual tiles and the free circle's radius term: mean 11.3, worst 64, 14 of 60 beyond the
+// quantile (docs/detector.md#checked-against-the-truth). No artefact: the counting rule (6 of 60 beyond).
+TEST(RenderedNees, AWholeFrameDetectionAlongTheApproachIsConsistent)
+{
+  const p2pvs::RunSpec c = paperScene();
+  checkRow(c, cameraOf(c), Row{kAlong, 57, Held::FiveDof, false}, "approach");
+}
+
+TEST(RenderedNees, AlongTheApproachWithFlyingPixelsAndFatteningTheCovarianceGrowsWithTheError)
+{
+  const p2pvs::RunSpec c = paperScene();
+  checkRow(c, flyingAndFattening(c), Row{kAlong}, "approach, flying 10%, fattening 1 px");
+}
+
+// The break map's camera (docs/breakmap.md) along the approach.
+TEST(RenderedNees, AlongTheApproachWithTheBreakMapsArtefacts)
+{
+  const p2pvs::RunSpec c = paperScene();
+  checkRow(c, breakMapCamera(c), Row{kAlong}, "approach, the break map's artefacts");
+}
 
 // The D4's disparity step alone, on a frontal wall: the wall at one depth keeps the two roundings' mean offset
 // (docs/detector.md#the-depths-two-roundings). Before the detector was told the step: mean NEES 20 to 100.
 TEST(RenderedNees, FrontallyWithTheDisparityStepTheWallsOffsetIsInTheCovariance)
 {
-  const p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
-  p2pvs::D435Settings s = p2pvs::d435Of(c)->d435.settings;
+  const p2pvs::RunSpec c = paperScene();
+  p2pvs::D435Settings s = cameraOf(c);
   s.disparityStep = 1.0 / 32;
-  const ApproachNees r = approachNees(c, s, std::getenv("P2PVS_PRINT_VIEWS") != nullptr, Approach{true, false});
-  ASSERT_GE(r.sums.frames, 57);
-  expectConsistentAlongTheNormal(r, "frontal, 1.0 to 0.4 m, disparity step 1/32 px");
+  checkRow(c, s, Row{kFrontal, 57, Held::AlongTheNormal}, "frontal, 1.0 to 0.4 m, disparity step 1/32 px");
 }
 
 TEST(RenderedNees, FrontallyWithTheBreakMapsArtefacts)
 {
-  const p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
-  const ApproachNees r =
-      approachNees(c, breakMapCamera(c), std::getenv("P2PVS_PRINT_VIEWS") != nullptr, Approach{true, false});
-  ASSERT_GE(r.sums.frames, 57);
-  expectConsistentAlongTheNormal(r, "frontal, the break map's artefacts");
+  const p2pvs::RunSpec c = paperScene();
+  checkRow(c, breakMapCamera(c), Row{kFrontal, 57, Held::AlongTheNormal}, "frontal, the break map's artefacts");
 }
 
 TEST(RenderedNees, InTheWindowAlongTheApproachWithTheBreakMapsArtefacts)
 {
-  const p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
-  const ApproachNees r =
-      approachNees(c, breakMapCamera(c), std::getenv("P2PVS_PRINT_VIEWS") != nullptr, Approach{false, true});
-  ASSERT_GE(r.sums.frames, 57);
-  expectConsistent(r, "window, the break map's artefacts");
+  const p2pvs::RunSpec c = paperScene();
+  checkRow(c, breakMapCamera(c), Row{kWindow}, "window, the break map's artefacts");
 }
 
 TEST(RenderedNees, WithAChamferAlongTheApproachWithTheBreakMapsArtefacts)
 {
-  p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
-  c.scene.holes.at(0).chamfer.width = 0.001;
-  const ApproachNees r = approachNees(c, breakMapCamera(c), std::getenv("P2PVS_PRINT_VIEWS") != nullptr);
-  ASSERT_GE(r.sums.frames, 57);
-  expectConsistent(r, "1 mm chamfer, the break map's artefacts");
+  const p2pvs::RunSpec c = withAChamfer(paperScene());
+  checkRow(c, breakMapCamera(c), Row{kAlong}, "1 mm chamfer, the break map's artefacts");
 }
 
 // Closed frames: the machined and bead-blasted walls' dropouts closed before the rim is taken (docs/detector.md).
 TEST(RenderedNees, OnMachinedMetalAlongTheApproach)
 {
   const p2pvs::RunSpec c = withFinish(p2pvs::MaterialPreset::Machined);
-  const ApproachNees r = approachNees(c, p2pvs::d435Of(c)->d435.settings, std::getenv("P2PVS_PRINT_VIEWS") != nullptr);
-  ASSERT_GE(r.sums.frames, 50);
-  expectConsistent(r, "machined, approach");
+  checkRow(c, cameraOf(c), Row{kAlong, 50}, "machined, approach");
 }
 
 TEST(RenderedNees, OnMachinedMetalFrontally)
 {
   const p2pvs::RunSpec c = withFinish(p2pvs::MaterialPreset::Machined);
-  const ApproachNees r = approachNees(c, p2pvs::d435Of(c)->d435.settings, std::getenv("P2PVS_PRINT_VIEWS") != nullptr,
-                                      Approach{true, false});
-  ASSERT_GE(r.sums.frames, 50);
-  expectConsistentAlongTheNormal(r, "machined, frontal");
+  checkRow(c, cameraOf(c), Row{kFrontal, 50, Held::AlongTheNormal}, "machined, frontal");
 }
 
+// Not held to 5%: 5 of 60 views beyond along the normal, the mouth 2 to 3 sigma off it, all on one side
+// (docs/detector.md#per-path-with-the-artefacts-on-issue-24).
 TEST(RenderedNees, OnBeadBlastedMetalFrontally)
 {
   const p2pvs::RunSpec c = withFinish(p2pvs::MaterialPreset::BeadBlasted);
-  const ApproachNees r = approachNees(c, p2pvs::d435Of(c)->d435.settings, std::getenv("P2PVS_PRINT_VIEWS") != nullptr,
-                                      Approach{true, false});
-  ASSERT_GE(r.sums.frames, 50);
-  expectConsistentAlongTheNormal(r, "bead-blasted, frontal");
+  checkRow(c, cameraOf(c), Row{kFrontal, 50, Held::AlongTheNormal, false}, "bead-blasted, frontal");
 }
 
 // The whole chain's camera and wall (config/insertion_chain_machined.yaml): machined, a 1 mm chamfer, the break map's
 // artefacts.
 TEST(RenderedNees, OnMachinedMetalWithAChamferAndTheBreakMapsArtefacts)
 {
-  p2pvs::RunSpec c = withFinish(p2pvs::MaterialPreset::Machined);
-  c.scene.holes.at(0).chamfer.width = 0.001;
-  const ApproachNees r = approachNees(c, breakMapCamera(c), std::getenv("P2PVS_PRINT_VIEWS") != nullptr);
-  ASSERT_GE(r.sums.frames, 50);
-  expectConsistent(r, "machined, 1 mm chamfer, the break map's artefacts");
+  const p2pvs::RunSpec c = withAChamfer(withFinish(p2pvs::MaterialPreset::Machined));
+  checkRow(c, breakMapCamera(c), Row{kAlong, 50}, "machined, 1 mm chamfer, the break map's artefacts");
 }
 
 // The servo's frames between two looks at the bore: the wall's normal and the circle of the known diameter, in the
 // window, with the break map's artefacts.
 TEST(RenderedNees, WithTheKnownDiameterInTheWindowAlongTheApproachWithTheBreakMapsArtefacts)
 {
-  const p2pvs::RunSpec c = p2pvs::loadRunSpecFile("config/paper_experiment_full.yaml");
-  const ApproachNees r =
-      approachNees(c, breakMapCamera(c), std::getenv("P2PVS_PRINT_VIEWS") != nullptr, Approach{false, true, false});
-  ASSERT_GE(r.sums.frames, 57);
-  expectConsistent(r, "window, known diameter, the break map's artefacts");
+  const p2pvs::RunSpec c = paperScene();
+  checkRow(c, breakMapCamera(c), Row{kWindowKnownDiameter}, "window, known diameter, the break map's artefacts");
 }
