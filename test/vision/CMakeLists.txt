@@ -59,3 +59,9 @@ if(TARGET p2pvs_app)
     LIBS p2pvs_app
     TIMEOUT 300)
 endif()
+
+# rimSectorCovariance() on drawn rims (the room's private headers).
+p2pvs_add_test(test_vision_rim_sectors SOURCES test_rim_sectors.cpp LIBS p2pvs_vision_test_support
+  TEST_LABELS "fast:^RimSectorCovariance" TIMEOUT 60)
+target_include_directories(test_vision_rim_sectors PRIVATE ${PROJECT_SOURCE_DIR}/src/vision)
+target_include_directories(test_vision_rim_sectors SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
