@@ -14,7 +14,7 @@ p2pvs_add_test(test_vision
           test_bad_input.cpp test_rim_circle.cpp test_pixel_footprint.cpp test_covariance.cpp
           test_rim_clusters.cpp test_priors.cpp test_wall_dropouts.cpp test_profile_axis.cpp test_depth_rounding.cpp
   LIBS p2pvs_vision_test_support
-  TEST_LABELS "fast:^(SyntheticDepth|HoleDetectorBadInput|HoleDetectorCloud|HoleDetectorTilted|HoleDetectorNegatives\\.HoleOfAnotherSize|HolePriorsGates|WallDropouts\\.TheClosing|ProfileAxis|DepthRounding)"
+  TEST_LABELS "fast:^(SyntheticDepth|HoleDetectorBadInput|HoleDetectorCloud|HoleDetectorTilted|HoleDetectorNegatives\\.HoleOfAnotherSize|HolePriorsGates|WallDropouts\\.TheClosing|ProfileAxis|DepthRounding|HolePriorsTilt)"
   TIMEOUT 300)
 # Only the tests that hand the detector a pcl::PointCloud need PCL's headers.
 target_include_directories(test_vision SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
@@ -43,7 +43,7 @@ if(TARGET p2pvs_sim_render)
   # The boss's tilted bore on rendered frames of its mesh (config/parts, the meshes written by p2pvs_parts).
   if(TARGET p2pvs_config)
     p2pvs_add_test(test_vision_boss
-      SOURCES test_boss_rendered.cpp
+      SOURCES test_boss_rendered.cpp test_tilt_decision_rendered.cpp
       LIBS p2pvs_vision_test_support p2pvs_sim_render p2pvs_config
       TIMEOUT 300)
     if(TARGET p2pvs_parts)

@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <string>
+
+#include <visp3/core/vpMath.h>
 
 #include <p2pvs/vision/HoleDetector.h>
 
@@ -374,4 +377,86 @@ TEST(HolePriorsAnalytic, ABlindBoreSeenOffItsAxisIsFittedOnItsSideNotItsBottom)
               worseWithout, seeds, within, 1e3 * worst);
   EXPECT_GE(worseWithout, seeds / 2); // the failure this is about
   EXPECT_EQ(within, seeds);
+}
+
+namespace
+{
+
+struct TiltOutcome {
+  bool found = false, axisFromBore = false, axisFromMouth = false;
+  double axisDeg = 0;
+  std::string reason;
+};
+
+/*!
+  A lone 18 mm bore whose true axis is hole.axis, seen square from 0.45 m along that axis, told to the detector with
+  the part believed turned by believedOffDeg about the hole's x at its mouth (only the axis is off) and the fixture's
+  rotation tolerance axisBoundDeg (HolePrior::axisBound).
+*/
+TiltOutcome detectBelievedTurned(const SyntheticHole &hole, double believedOffDeg, double axisBoundDeg,
+                                 std::uint32_t seed)
+{
+  const SyntheticScene scene{{hole}};
+  const CameraIntrinsics K;
+  const vpHomogeneousMatrix wMh = holePose(hole);
+  const vpHomogeneousMatrix wMc = wMh * scanPose(0.45, 0, 0, 0);
+  SensorEffects effects;
+  effects.seed = seed;
+  HoleDetectorParams params;
+  params.expectedDiameter = 2 * hole.radius;
+  HolePriors priors = layoutPriors({{0, 0, 2 * hole.radius, "one"}}, 0, wMh,
+                                   vpHomogeneousMatrix(0, 0, 0, vpMath::rad(believedOffDeg), 0, 0), wMc, 0.005, 0);
+  priors.holes[0].axisBound = vpMath::rad(axisBoundDeg);
+  params.priors = priors;
+  const HoleDetection d = HoleDetector(params).detect(renderDepth(scene, wMc, K, effects), K);
+  TiltOutcome o;
+  o.found = d.found;
+  o.reason = d.reason + d.boreNote;
+  if (!d.found)
+    return o;
+  o.axisFromBore = d.axisFromBore;
+  o.axisFromMouth = d.axisFromMouth;
+  double centre = 0;
+  poseErrors(d.cMh, wMc.inverse() * wMh, centre, o.axisDeg);
+  return o;
+}
+
+} // namespace
+
+TEST(HolePriorsTilt, AStraightHoleOfAPartBelievedTurnedWithinItsToleranceIsNotTakenForATiltedOne)
+{
+  // The part believed 6 deg off, its fixture's rotation tolerance 5 deg: the prior's axis lies beyond boreMinTiltDeg
+  // (4 deg) of the wall's normal, but a part turned within its tolerance accounts for that, and the hole is straight
+  // (commit 1fe365d). Its cylinder is not found (too little of its side in view): the mouth's fit must not be tried,
+  // and the axis is the wall's normal, within the priors tests' 0.5 deg.
+  SyntheticHole straight;
+  straight.radius = 0.009;
+  straight.depth = 0.05;
+  const HoleDetectorParams defaults;
+  ASSERT_GT(6.0, defaults.boreMinTiltDeg);
+  ASSERT_LT(6.0, defaults.boreMinTiltDeg + 5.0);
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    const TiltOutcome o = detectBelievedTurned(straight, 6, 5, seed);
+    ASSERT_TRUE(o.found) << "seed " << seed << ": " << o.reason;
+    EXPECT_FALSE(o.axisFromMouth) << "seed " << seed << ": taken for a tilted bore";
+    EXPECT_FALSE(o.axisFromBore) << "seed " << seed;
+    EXPECT_LT(o.axisDeg, 0.5) << "seed " << seed;
+  }
+}
+
+TEST(HolePriorsTilt, ABoreTiltedBeyondTheToleranceIsStillTakenAsTilted)
+{
+  // A 15 deg bore, the part believed 2 deg off, the tolerance 5 deg: 15 - 2 deg is beyond 4 + 5 deg. Seen along its
+  // axis its side is hidden: the axis comes from the mouth, within the 2 deg asked of a bore's fitted axis.
+  SyntheticHole tilted;
+  tilted.radius = 0.009;
+  tilted.depth = 0.05;
+  tilted.axis = Eigen::Vector3d(0, std::sin(vpMath::rad(15)), std::cos(vpMath::rad(15)));
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    const TiltOutcome o = detectBelievedTurned(tilted, 2, 5, seed);
+    ASSERT_TRUE(o.found) << "seed " << seed << ": " << o.reason;
+    EXPECT_TRUE(o.axisFromMouth) << "seed " << seed << ": " << o.reason;
+    EXPECT_TRUE(o.axisFromBore) << "seed " << seed;
+    EXPECT_LT(o.axisDeg, 2.0) << "seed " << seed;
+  }
 }
