@@ -20,6 +20,7 @@
 #include "RimExtraction.h"
 #include "WallPlane.h"
 #include "support/RenderedWall.h"
+#include "support/RimResiduals.h"
 #include "support/SyntheticDepth.h"
 
 using namespace p2pvs;
@@ -27,16 +28,11 @@ using namespace p2pvs;
 namespace
 {
 
-//! The mean distance (m) of the rim points to the true mouth's circle on the half the wall hides the bore behind
-//! (no bore side seen: the fattened one) and on the half where the bore's side is seen (nothing fattened).
-struct HalfResiduals {
-  double seen = 0, hidden = 0;
-  int seenPoints = 0, hiddenPoints = 0;
-};
-
 //! At the servo's goal view (0.6 m ahead, 0.15 m aside: the bore's side is seen behind the lower half of the mouth),
-//! shifted by sub-pixel steps frame to frame, with the sensor fattening by radius px.
-HalfResiduals residualsAtTheGoal(int radius, bool undo, int frames)
+//! shifted by sub-pixel steps frame to frame, with the sensor fattening by radius px: the rim points' mean distance
+//! to the true mouth on the half the wall hides the bore behind (hidden: the fattened one) and on the half where the
+//! bore's side is seen (nothing fattened).
+test::HalfResiduals residualsAtTheGoal(int radius, bool undo, int frames)
 {
   const Scene scene = test::renderedWall();
   const CameraIntrinsics K = test::detectorIntrinsics(d435Camera());
@@ -46,44 +42,14 @@ HalfResiduals residualsAtTheGoal(int radius, bool undo, int frames)
   settings.edgeSmearing = true;
   settings.smearRadius = radius;
   SimulatedD435 camera(scene, d435Camera(), settings);
-  HalfResiduals r;
-  for (int frame = 0; frame < frames; ++frame) {
-    camera.model().reseed(static_cast<std::uint64_t>(frame + 1));
-    const double step = 0.6 / K.fx / 5;
-    const vpHomogeneousMatrix cMh(step * (frame % 5), 0.15 + step * ((frame / 5) % 5), 0.6, 0, 0, 0);
-    const vpHomogeneousMatrix wMc = scene.holes[0].wMh * cMh.inverse();
-    Cloud cloud;
-    depthToCloud(camera.capture(wMc, false).depth.mm, K, 0.001, cloud);
-    std::string why;
-    const std::optional<WallPlane> plane = fitWallPlane(cloud, params, why);
-    if (!plane) {
-      ADD_FAILURE() << "no wall plane: " << why;
-      continue;
-    }
-    std::vector<PixelClass> labels, rimLabels;
-    std::vector<std::uint32_t> scratch;
-    std::vector<RimPoint> rim;
-    classifyPixels(cloud, *plane, params, labels);
-    unfattenOpenings(cloud, K, *plane, params, labels, rimLabels, scratch);
-    extractRimPoints(cloud, rimLabels, K, *plane, params, rim);
-    const Eigen::Vector3d centre(cMh[0][3], cMh[1][3], cMh[2][3]); // the hole frame is the camera's, shifted
-    for (const RimPoint &q : rim) {
-      const Eigen::Vector2d d = (q.p - centre).head<2>();
-      const double residual = d.norm() - 0.025;
-      if (std::abs(residual) > 0.006) // the rims of other edges in view
-        continue;
-      if (d.y() > 0.25 * 0.025) {
-        r.seen += residual;
-        ++r.seenPoints;
-      } else if (d.y() < -0.25 * 0.025) {
-        r.hidden += residual;
-        ++r.hiddenPoints;
-      }
-    }
-  }
-  r.seen /= std::max(1, r.seenPoints);
-  r.hidden /= std::max(1, r.hiddenPoints);
-  return r;
+  return test::rimResidualsAtTheGoal(camera, params, frames, 5,
+                                     [&](const Cloud &cloud, const WallPlane &plane, std::vector<RimPoint> &rim) {
+                                       std::vector<PixelClass> labels, rimLabels;
+                                       std::vector<std::uint32_t> scratch;
+                                       classifyPixels(cloud, plane, params, labels);
+                                       unfattenOpenings(cloud, K, plane, params, labels, rimLabels, scratch);
+                                       extractRimPoints(cloud, rimLabels, K, plane, params, rim);
+                                     });
 }
 
 } // namespace
@@ -93,8 +59,8 @@ TEST(EdgeFattening, UndoneTheRimPointsOfAFattenedFrameLieOnTheMouth)
   constexpr int kFrames = 25;
   const double footprint = 0.6 / test::detectorIntrinsics(d435Camera()).fx;
   for (int radius : {1, 2}) {
-    const HalfResiduals as = residualsAtTheGoal(radius, false, kFrames),
-                        undone = residualsAtTheGoal(radius, true, kFrames);
+    const test::HalfResiduals as = residualsAtTheGoal(radius, false, kFrames),
+                              undone = residualsAtTheGoal(radius, true, kFrames);
     std::printf("goal view, fattening %d px, mean distance of the rim points to the true mouth: hidden side %+.3f px "
                 "(as read %+.3f px, %d points), seen side %+.3f px (as read %+.3f px)\n",
                 radius, undone.hidden / footprint, as.hidden / footprint, undone.hiddenPoints, undone.seen / footprint,
