@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "support/BenchReport.h"
+#include "support/ParseFloor.h"
 
 #include <cstdlib>
 #include <iomanip>
@@ -32,12 +33,7 @@ const char *kNumbers[8] = {"1734280000.123456", "4242",   "110.0312", "5.0021",
 
 void BM_Baseline_strtod8(benchmark::State &state)
 {
-  for (auto _ : state) {
-    double sum = 0;
-    for (const char *n : kNumbers)
-      sum += std::strtod(n, nullptr);
-    benchmark::DoNotOptimize(sum);
-  }
+  p2pvs::bench::strtodFloor(state, kNumbers);
 }
 BENCHMARK(BM_Baseline_strtod8);
 

@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "support/BenchReport.h"
+#include "support/ParseFloor.h"
 
 #include <cstdlib>
 #include <iomanip>
@@ -41,12 +42,7 @@ const char *kNumbers[24] = {"1312.5049", "-12.0001", "1620.2500", "179.9000", "-
 
 void BM_Baseline_strtod24(benchmark::State &state)
 {
-  for (auto _ : state) {
-    double sum = 0;
-    for (const char *n : kNumbers)
-      sum += std::strtod(n, nullptr);
-    benchmark::DoNotOptimize(sum);
-  }
+  p2pvs::bench::strtodFloor(state, kNumbers);
 }
 BENCHMARK(BM_Baseline_strtod24);
 
