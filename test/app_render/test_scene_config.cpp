@@ -11,6 +11,8 @@
 
 #include <p2pvs/config/SceneConfig.h>
 
+#include "support/ErrorOf.h"
+
 using namespace p2pvs;
 
 namespace
@@ -39,12 +41,7 @@ RenderConfig load(const std::string &text)
 
 std::string errorOf(const std::string &text)
 {
-  try {
-    load(text);
-  } catch (const ConfigError &e) {
-    return e.what();
-  }
-  return "";
+  return test::errorOf<ConfigError>([&] { load(text); });
 }
 
 } // namespace

@@ -10,6 +10,8 @@
 #include <p2pvs/config/DetectConfig.h>
 #include <p2pvs/config/ServoConfig.h>
 
+#include "support/ErrorOf.h"
+
 using p2pvs::ConfigError;
 using p2pvs::ConfigNode;
 
@@ -35,12 +37,8 @@ std::string broken(const std::string &pattern, const std::string &replacement)
 
 std::string errorOf(const std::string &text)
 {
-  try {
-    p2pvs::loadServoConfig(ConfigNode::loadString(text, "broken.yaml"));
-  } catch (const ConfigError &e) {
-    return e.what();
-  }
-  return "";
+  return p2pvs::test::errorOf<ConfigError>(
+      [&] { p2pvs::loadServoConfig(ConfigNode::loadString(text, "broken.yaml")); });
 }
 
 } // namespace

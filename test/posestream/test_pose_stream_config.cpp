@@ -11,6 +11,8 @@
 #include <p2pvs/loop/Rig.h>
 #include <p2pvs/posestream/PoseStreamSender.h>
 
+#include "support/ErrorOf.h"
+
 using namespace p2pvs;
 
 namespace
@@ -36,12 +38,7 @@ RunSpec load(const std::string &text)
 
 std::string errorOf(const std::string &text)
 {
-  try {
-    load(text);
-  } catch (const ConfigError &e) {
-    return e.what();
-  }
-  return "";
+  return test::errorOf<ConfigError>([&] { load(text); });
 }
 
 } // namespace

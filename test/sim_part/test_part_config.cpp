@@ -13,6 +13,8 @@
 #include <p2pvs/config/SceneConfig.h>
 #include <p2pvs/config/ServoConfig.h>
 
+#include "support/ErrorOf.h"
+
 using namespace p2pvs;
 
 namespace
@@ -49,12 +51,7 @@ std::string plate(const std::string &more = "    target: d17\n", const std::stri
 
 std::string errorOf(const std::string &path)
 {
-  try {
-    loadRenderConfigFile(path);
-  } catch (const ConfigError &e) {
-    return e.what();
-  }
-  return "";
+  return test::errorOf<ConfigError>([&] { loadRenderConfigFile(path); });
 }
 
 } // namespace

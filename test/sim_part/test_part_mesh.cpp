@@ -12,6 +12,8 @@
 #include <p2pvs/sim/PartMesh.h>
 #include <p2pvs/sim/PartMeshIo.h>
 
+#include "support/ErrorOf.h"
+
 using namespace p2pvs;
 
 namespace
@@ -36,12 +38,7 @@ std::string tmp(const std::string &name)
 
 std::string errorOf(const std::vector<Vec3> &v, const Faces &f, MeshBuildOptions o = {})
 {
-  try {
-    buildTriangleMesh(v, f, o, "part.stl");
-  } catch (const MeshError &e) {
-    return e.what();
-  }
-  return "";
+  return test::errorOf<MeshError>([&] { buildTriangleMesh(v, f, o, "part.stl"); });
 }
 
 std::string loadError(const std::string &path, MeshBuildOptions o = {})
