@@ -9,6 +9,7 @@
 #include <p2pvs/config/CalibrationCaptureConfig.h>
 
 #include "CalibrationDatasetWriter.h"
+#include "ConfigArgument.h"
 #include "StopSignal.h"
 
 namespace p2pvs
@@ -87,9 +88,7 @@ void addCalibrateCaptureCommand(CLI::App &app)
   auto opts = std::make_shared<CalibrateCaptureOptions>();
   CLI::App *sub = app.add_subcommand(
       "calibrate-capture", "Simulate an eye-in-hand calibration dataset in ViSP's layout (docs/calibration.md)");
-  sub->add_option("config", opts->config, "Capture config (YAML), e.g. config/calibrate_capture.yaml")
-      ->required()
-      ->check(CLI::ExistingFile);
+  addConfigArgument(sub, opts->config, "Capture config (YAML), e.g. config/calibrate_capture.yaml");
   sub->add_option("--out", opts->out, "The dataset's folder (new, or empty)")->required();
   sub->callback([opts]() { throw CLI::RuntimeError(runCalibrateCapture(*opts)); });
 }

@@ -12,6 +12,7 @@
 #include <p2pvs/loop/Campaign.h>
 
 #include "CampaignIo.h"
+#include "ConfigArgument.h"
 #include "Plots.h"
 #include "Progress.h"
 #include "ResumableWork.h"
@@ -203,9 +204,7 @@ void addCampaignCommands(CLI::App &app)
   auto o = std::make_shared<CampaignOptions>();
   CLI::App *sub = app.add_subcommand("campaign", "Seeded servo runs from random starts (the config's 'campaign' "
                                                  "section), on every core");
-  sub->add_option("config", o->config, "Servo config (YAML) with an optional 'campaign' section")
-      ->required()
-      ->check(CLI::ExistingFile);
+  addConfigArgument(sub, o->config, "Servo config (YAML) with an optional 'campaign' section");
   sub->add_option("--out", o->out, "Output folder for runs.csv, summary.json and the histograms")->required();
   sub->add_option("--runs", o->runs, "Number of runs (default: campaign.runs)")->check(CLI::PositiveNumber);
   sub->add_option("--threads", o->threads, "Worker threads (0: every core; default: campaign.threads)")
@@ -221,7 +220,7 @@ void addCampaignCommands(CLI::App &app)
 
   auto m = std::make_shared<MergeOptions>();
   CLI::App *merge = app.add_subcommand("merge", "Join the outputs of campaign shards (--shard K/N) into one");
-  merge->add_option("config", m->config, "The campaign's config")->required()->check(CLI::ExistingFile);
+  addConfigArgument(merge, m->config, "The campaign's config");
   merge->add_option("shards", m->shards, "Shard output folders")->required()->check(CLI::ExistingDirectory);
   merge->add_option("--out", m->out, "Output folder")->required();
   merge->add_flag("--no-plots", m->noPlots, "Skip the PNG plots");

@@ -17,6 +17,7 @@
 #include <p2pvs/loop/InsertionCampaign.h>
 
 #include "CampaignIo.h"
+#include "ConfigArgument.h"
 #include "CsvTable.h"
 #include "InsertionReport.h"
 #include "Plots.h"
@@ -284,9 +285,7 @@ void addInsertionCampaignCommand(CLI::App &app)
   CLI::App *sub = app.add_subcommand(
       "insertion-campaign", "The insertion phase over a grid of clearance, residual error, tilt, chamfer, speed and "
                             "strategy (or --chain N whole-chain runs)");
-  sub->add_option("config", o->config, "Servo config with an insertion section, e.g. config/insertion_peg.yaml")
-      ->required()
-      ->check(CLI::ExistingFile);
+  addConfigArgument(sub, o->config, "Servo config with an insertion section, e.g. config/insertion_peg.yaml");
   sub->add_option("--out", o->out, "Output folder")->required();
   sub->add_option("--clearance", o->clearance, "Clearance ratios c = (D - d)/D")->delimiter(',');
   sub->add_option("--lateral-mm", o->lateralMm, "Residual lateral errors of the servo (mm)")->delimiter(',');

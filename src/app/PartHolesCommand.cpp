@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "PartHolesCommand.h"
+#include "ConfigArgument.h"
 
 #include <algorithm>
 #include <cmath>
@@ -106,9 +107,7 @@ void addPartHolesCommand(CLI::App &app)
 {
   auto opts = std::make_shared<PartHolesOptions>();
   CLI::App *sub = app.add_subcommand("part-holes", "A part's declared holes against the round holes found in its mesh");
-  sub->add_option("config", opts->config, "A config with scene.part (render, detect, scan or servo)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  addConfigArgument(sub, opts->config, "A config with scene.part (render, detect, scan or servo)");
   sub->add_option("--diameter", opts->diameter,
                   "MIN,MAX bore diameters to look for (mm; default half the smallest to twice the largest declared)");
   sub->callback([opts]() { throw CLI::RuntimeError(runPartHoles(*opts)); });

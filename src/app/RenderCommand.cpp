@@ -12,6 +12,7 @@
 #include <p2pvs/loop/KukaPose.h>
 
 #include "CameraPoseArgument.h"
+#include "ConfigArgument.h"
 #include <p2pvs/config/SceneConfig.h>
 
 namespace p2pvs
@@ -69,9 +70,7 @@ void addRenderCommand(CLI::App &app)
 {
   auto opts = std::make_shared<RenderOptions>();
   CLI::App *sub = app.add_subcommand("render", "Render one simulated D435 frame of a scene (see config/scene.yaml)");
-  sub->add_option("config", opts->config, "Scene and camera config (YAML), e.g. config/scene.yaml")
-      ->required()
-      ->check(CLI::ExistingFile);
+  addConfigArgument(sub, opts->config, "Scene and camera config (YAML), e.g. config/scene.yaml");
   sub->add_option("--camera-pose", opts->cameraPose,
                   "The hole seen from the camera, cMh = x,y,z,a,b,c (m, deg; R = Rz(a) Ry(b) Rx(c))")
       ->required();

@@ -17,6 +17,7 @@
 #include <p2pvs/loop/RsiPose.h>
 #include <p2pvs/loop/ServoLoop.h>
 
+#include "ConfigArgument.h"
 #include "RsiJson.h"
 #include "StopSignal.h"
 #include "TruthStream.h"
@@ -162,9 +163,7 @@ void addRsiControllerCommand(CLI::App &app)
   auto opts = std::make_shared<ControllerCliOptions>();
   CLI::App *sub = app.add_subcommand("rsi-controller", "A simulated KUKA RSI controller for `servo` with "
                                                        "robot kuka_rsi (see config/rsi/controller.yaml)");
-  sub->add_option("config", opts->config, "Controller config (YAML), e.g. config/rsi/controller.yaml")
-      ->required()
-      ->check(CLI::ExistingFile);
+  addConfigArgument(sub, opts->config, "Controller config (YAML), e.g. config/rsi/controller.yaml");
   sub->add_option("--out", opts->out, "Output folder for controller.json and controller.csv")->required();
   sub->add_option("--duration", opts->duration, "s of controller time, then it stops (0: until Ctrl-C)")
       ->check(CLI::NonNegativeNumber);

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "ConfigArgument.h"
 #include "CsvTable.h"
 #include "Plots.h"
 #include "Progress.h"
@@ -118,11 +119,9 @@ void addScanCommand(CLI::App &app)
   auto o = std::make_shared<ScanOptions>();
   CLI::App *sub = app.add_subcommand("scan", "The viewpoint scan of Sec. III-B: where the rendered D435 and the "
                                              "detector find the hole");
-  sub->add_option("config", o->config,
-                  "Scan config (YAML), e.g. config/scan.yaml; with a break_map: section, the break map "
-                  "(config/break_map.yaml, docs/breakmap.md)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  addConfigArgument(sub, o->config,
+                    "Scan config (YAML), e.g. config/scan.yaml; with a break_map: section, the break map "
+                    "(config/break_map.yaml, docs/breakmap.md)");
   sub->add_option("--out", o->out, "Output folder for scan.csv and the plots")->required();
   sub->add_option("--trials", o->trials, "Noise seeds per viewpoint (default: scan.trials)")
       ->check(CLI::PositiveNumber);

@@ -12,6 +12,7 @@
 #include <p2pvs/loop/Rig.h>
 #include <p2pvs/loop/ServoLoop.h>
 
+#include "ConfigArgument.h"
 #include "InsertionReport.h"
 #include "Plots.h"
 #include "RsiJson.h"
@@ -171,9 +172,7 @@ void addServoCommand(CLI::App &app)
 {
   auto opts = std::make_shared<ServoOptions>();
   CLI::App *sub = app.add_subcommand("servo", "Run the point-to-plane visual servo from a config (see config/)");
-  sub->add_option("config", opts->config, "Servo config (YAML), e.g. config/paper_experiment.yaml")
-      ->required()
-      ->check(CLI::ExistingFile);
+  addConfigArgument(sub, opts->config, "Servo config (YAML), e.g. config/paper_experiment.yaml");
   sub->add_option("--out", opts->out, "Output folder for log.csv, summary.json and the PNG plots")->required();
   sub->add_flag("--no-plots", opts->noPlots, "Write the log and the summary only");
   addVideoOptions(*sub, opts->video);
