@@ -8,6 +8,8 @@
 
 #include <p2pvs/rsi/RsiEndpoint.h>
 
+#include "HandController.h"
+
 using namespace p2pvs::rsi;
 
 namespace
@@ -19,35 +21,7 @@ std::string robTelegram(std::uint64_t ipoc, double x = 1.0)
          "\" Y=\"0\" Z=\"0\" A=\"0\" B=\"0\" C=\"0\"/><Delay D=\"3\"/><IPOC>" + std::to_string(ipoc) + "</IPOC></Rob>";
 }
 
-//! A controller played by hand: a socket on loopback and an endpoint that answers only it.
-struct HandController {
-  UdpSocket socket;
-  std::unique_ptr<RsiEndpoint> endpoint;
-  sockaddr_in endpointAddress{};
-  TelegramBuffer in{};
-
-  explicit HandController(EndpointOptions options = {})
-  {
-    std::string error;
-    EXPECT_TRUE(socket.bind({"127.0.0.1", 0}, error)) << error;
-    options.listen = {"127.0.0.1", 0};
-    options.controller = {"127.0.0.1", socket.localPort()};
-    EndpointOpenResult r = RsiEndpoint::open(options);
-    EXPECT_TRUE(r.endpoint) << r.error;
-    endpoint = std::move(r.endpoint);
-    makeSocketAddress({"127.0.0.1", endpoint->localPort()}, endpointAddress);
-  }
-  void send(const std::string &datagram)
-  {
-    ASSERT_TRUE(socket.sendTo(endpointAddress, datagram.data(), datagram.size()));
-  }
-  //! The reply, if one came within a second (an empty string otherwise).
-  std::string reply(double wait = 1.0)
-  {
-    const UdpReceive r = socket.receive(in.data(), in.size(), wait);
-    return r.status == UdpReceive::Status::Datagram ? std::string(in.data(), r.size) : std::string();
-  }
-};
+using test::HandController;
 
 } // namespace
 

@@ -3,6 +3,7 @@
 // that IPOC, a well-formed <Sen> and finite values; everything else gets no reply.
 #include <gtest/gtest.h>
 
+#include "HandController.h"
 #include "TelegramMutator.h"
 #include "TelegramProperties.h"
 
@@ -35,18 +36,13 @@ std::string telegram(std::uint64_t ipoc, int variant)
 
 TEST(RsiEndpointFuzz, RepliesOnlyWithAnIpocWrittenInTheDatagram)
 {
-  UdpSocket controller;
-  std::string error;
-  ASSERT_TRUE(controller.bind({"127.0.0.1", 0}, error)) << error;
   EndpointOptions options;
-  options.listen = {"127.0.0.1", 0};
-  options.controller = {"127.0.0.1", controller.localPort()};
   options.linkLostAfter = 10;
-  EndpointOpenResult opened = RsiEndpoint::open(options);
-  ASSERT_TRUE(opened.endpoint) << opened.error;
-  RsiEndpoint &endpoint = *opened.endpoint;
-  sockaddr_in to;
-  ASSERT_TRUE(makeSocketAddress({"127.0.0.1", endpoint.localPort()}, to));
+  test::HandController c(options);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  UdpSocket &controller = c.socket;
+  RsiEndpoint &endpoint = *c.endpoint;
+  const sockaddr_in &to = c.endpointAddress;
 
   std::mt19937_64 rng(4711);
   TelegramBuffer in;

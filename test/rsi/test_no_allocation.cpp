@@ -11,6 +11,7 @@
 #include <p2pvs/rsi/DurationHistogram.h>
 #include <p2pvs/rsi/RsiEndpoint.h>
 
+#include "HandController.h"
 #include "RsiTelegrams.h"
 
 namespace
@@ -58,16 +59,11 @@ TEST(RsiNoAllocation, ParsingAndWritingAllocateNothing)
 
 TEST(RsiNoAllocation, AnEndpointCycleAllocatesNothing)
 {
-  UdpSocket controller;
-  std::string error;
-  ASSERT_TRUE(controller.bind({"127.0.0.1", 0}, error)) << error;
-  EndpointOptions options;
-  options.listen = {"127.0.0.1", 0};
-  options.controller = {"127.0.0.1", controller.localPort()};
-  EndpointOpenResult opened = RsiEndpoint::open(options);
-  ASSERT_TRUE(opened.endpoint) << opened.error;
-  sockaddr_in to;
-  ASSERT_TRUE(makeSocketAddress({"127.0.0.1", opened.endpoint->localPort()}, to));
+  test::HandController c;
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  UdpSocket &controller = c.socket;
+  RsiEndpoint &endpoint = *c.endpoint;
+  const sockaddr_in &to = c.endpointAddress;
   const CorrectionHandler handler = [](const RobotTelegram &t) { return XyzAbc{t.rist.x * 1e-6, 0, 0, 0, 0, 0}; };
   // The telegrams are written before counting starts: only the endpoint's side is measured.
   std::string telegrams[50];
@@ -79,7 +75,7 @@ TEST(RsiNoAllocation, AnEndpointCycleAllocatesNothing)
   const long before = gAllocations.load();
   for (int i = 0; i < 50; ++i) {
     controller.sendTo(to, telegrams[i].data(), telegrams[i].size());
-    replied += opened.endpoint->serveOnce(handler, 1.0) == CycleStatus::Replied ? 1 : 0;
+    replied += endpoint.serveOnce(handler, 1.0) == CycleStatus::Replied ? 1 : 0;
     controller.receive(in.data(), in.size(), 1.0);
   }
   EXPECT_EQ(gAllocations.load() - before, 0);
