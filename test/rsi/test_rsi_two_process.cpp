@@ -10,6 +10,7 @@
 #include <functional>
 #include <iostream>
 #include <sstream>
+#include <string>
 
 #include "TwoProcess.h"
 
@@ -167,17 +168,30 @@ void expectAligned(const Outcome &o)
   EXPECT_LE(a["axis_deg"].get<double>(), 0.3) << a.dump();
 }
 
+/*!
+  The controller's side right (expectRepliesRight), and the servo ended with exit code `code` and summary.json's
+  status `status`. False when there is no summary, for the caller's ASSERT_TRUE: nothing else can be checked.
+*/
+bool expectEnded(const Outcome &o, int code, const std::string &status)
+{
+  expectRepliesRight(o);
+  EXPECT_EQ(o.servoCode, code);
+  if (!o.summary.is_object()) {
+    ADD_FAILURE() << "no summary.json in " << o.dir;
+    return false;
+  }
+  EXPECT_EQ(o.summary["status"], status);
+  return true;
+}
+
 TEST(RsiTwoProcess, PaperExperimentConvergesOverRsi)
 {
   // The paper's own policy (beta) reaches 0.1 mm 33.7 s after the servo starts (docs/results.md).
   TwoProcessSetup s = named("paper");
   s.duration = 36;
   const Outcome o = runBoth(s);
-  expectRepliesRight(o);
   expectAligned(o);
-  EXPECT_EQ(o.servoCode, 0);
-  ASSERT_TRUE(o.summary.is_object());
-  EXPECT_EQ(o.summary["status"], "ok");
+  ASSERT_TRUE(expectEnded(o, 0, "ok"));
   EXPECT_TRUE(o.summary["converged"].get<bool>()) << o.summary.dump(2);
   // The finished servo set the stop channel: the controller left RSI_MOVECORR() without its Timeout error.
   EXPECT_EQ(o.controller["stop"], "sensor_stop") << o.controller["message"];
@@ -263,10 +277,7 @@ TEST(RsiTwoProcess, GarbageOversizedAndWrongSenderAreIgnoredAndCounted)
     close(fd);
   };
   const Outcome o = runBoth(s);
-  expectRepliesRight(o);
-  EXPECT_EQ(o.servoCode, 0);
-  ASSERT_TRUE(o.summary.is_object());
-  EXPECT_EQ(o.summary["status"], "ok");
+  ASSERT_TRUE(expectEnded(o, 0, "ok"));
   const nlohmann::json &link = o.summary["rsi"]["link"];
   EXPECT_EQ(link["wrong_sender"].get<int>(), strangers);
   EXPECT_GT(strangers, 0);
@@ -297,11 +308,8 @@ TEST(RsiTwoProcess, D435OnTheVisionThreadConvergesOverRsi)
     c["camera"] = camera;
   };
   const Outcome o = runBoth(s);
-  expectRepliesRight(o);
   expectAligned(o);
-  EXPECT_EQ(o.servoCode, 0);
-  ASSERT_TRUE(o.summary.is_object());
-  EXPECT_EQ(o.summary["status"], "ok");
+  ASSERT_TRUE(expectEnded(o, 0, "ok"));
   std::cout << "servo side with the D435: " << o.summary["rsi"]["link"]["late_replies"] << " late replies, latency "
             << o.summary["rsi"]["link"]["latency"].dump() << ", " << o.summary["cycles_without_measurement"]
             << " cycles without a measurement\n";
@@ -314,11 +322,8 @@ TEST(RsiTwoProcess, Kr120BehindTheControllerConvergesOverRsi)
   s.controllerConfig = "config/rsi/controller_kr120.yaml";
   s.editServo = accelerationPolicy;
   const Outcome o = runBoth(s);
-  expectRepliesRight(o);
   expectAligned(o);
-  EXPECT_EQ(o.servoCode, 0);
-  ASSERT_TRUE(o.summary.is_object());
-  EXPECT_EQ(o.summary["status"], "ok");
+  ASSERT_TRUE(expectEnded(o, 0, "ok"));
   EXPECT_EQ(o.controller["plant"], "kr120");
 }
 
@@ -348,10 +353,7 @@ TEST(RsiTwoProcess, CtrlCSendsZeroCorrectionsUntilTheControllerStops)
   s.interruptAfterRows = 500; // 2 s into the run: mid-approach, at v_max
   s.editController = [](YAML::Node &c) { c["duration"] = 6.0; };
   const Outcome o = runBoth(s);
-  expectRepliesRight(o);
-  EXPECT_EQ(o.servoCode, 4);
-  ASSERT_TRUE(o.summary.is_object());
-  EXPECT_EQ(o.summary["status"], "interrupted");
+  ASSERT_TRUE(expectEnded(o, 4, "interrupted"));
   EXPECT_GT(o.summary["rsi"]["zeroed"].get<int>(), 0);
   // The controller applied moving corrections, then, from the signal until it stopped, zeros only.
   const std::vector<std::array<double, 6>> applied = appliedCorrections(o.dir / "controller" / "controller.csv");
@@ -374,10 +376,7 @@ TEST(RsiTwoProcess, TheCumulativeCapEndsTheRunWithItsStatus)
   s.startDelay = 0.2;
   s.editServo = [](YAML::Node &c) { c["robot"]["max_cumulative_translation"] = 0.02; }; // 20 mm of a 0.35 m approach
   const Outcome o = runBoth(s);
-  expectRepliesRight(o);
-  EXPECT_EQ(o.servoCode, 4);
-  ASSERT_TRUE(o.summary.is_object());
-  EXPECT_EQ(o.summary["status"], "correction_cap");
+  ASSERT_TRUE(expectEnded(o, 4, "correction_cap"));
   EXPECT_TRUE(o.summary["rsi"]["cap_reached"].get<bool>());
   EXPECT_LE(o.summary["rsi"]["cumulative_translation_mm"].get<double>(), 20.0);
   // The controller's truth: its TCP moved from the start by the cumulative correction, T = T0 C, so |t - t0| = |C.t|.
@@ -400,10 +399,7 @@ TEST(RsiTwoProcess, AControllerOnAnotherCycleIsRefusedWithPeriodMismatch)
     c["timeout"] = 100; // 1.2 s: the servo leaves after its check
   };
   const Outcome o = runBoth(s);
-  expectRepliesRight(o);
-  EXPECT_EQ(o.servoCode, 4);
-  ASSERT_TRUE(o.summary.is_object());
-  EXPECT_EQ(o.summary["status"], "period_mismatch");
+  ASSERT_TRUE(expectEnded(o, 4, "period_mismatch"));
   EXPECT_GT(o.summary["rsi"]["link"]["period"]["p50_us"].get<double>(), 1.25 * 4000);
 }
 
