@@ -21,6 +21,8 @@
 #include <p2pvs/posestream/PoseStreamSender.h>
 #include <p2pvs/sim/KinematicRobot.h>
 
+#include "NoisyPoseMessage.h"
+
 using namespace p2pvs;
 
 namespace
@@ -98,16 +100,7 @@ TEST(PoseStreamServo, ConvergesStopsOnTheGapAndResumes)
         continue;
       }
       const std::array<double, 6> p = kukaFromPose((truth->published() * tMc).inverse() * spec.wMh);
-      posestream::PoseMessage m;
-      m.t = t;
-      m.found = true;
-      m.x = 1000 * p[0] + mm(rng);
-      m.y = 1000 * p[1] + mm(rng);
-      m.z = 1000 * p[2] + mm(rng);
-      m.a = p[3] + deg(rng);
-      m.b = p[4] + deg(rng);
-      m.c = p[5] + deg(rng);
-      sent += s.sender->send(m) ? 1 : 0;
+      sent += s.sender->send(posestream::test::noisyPoseMessage(t, p, mm, deg, rng)) ? 1 : 0;
     }
   });
 

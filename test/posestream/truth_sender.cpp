@@ -24,6 +24,8 @@
 #include <p2pvs/posestream/PoseStreamReceiver.h>
 #include <p2pvs/posestream/PoseStreamSender.h>
 
+#include "NoisyPoseMessage.h"
+
 using namespace p2pvs;
 
 int main(int argc, char **argv)
@@ -95,16 +97,7 @@ int main(int argc, char **argv)
     const posestream::PoseMessage &w = p->message;
     const vpHomogeneousMatrix wMt = poseFromKuka({w.x / 1000, w.y / 1000, w.z / 1000, w.a, w.b, w.c});
     const std::array<double, 6> c = kukaFromPose((wMt * tMc).inverse() * spec.wMh);
-    posestream::PoseMessage m;
-    m.t = t;
-    m.found = true;
-    m.x = 1000 * c[0] + mm(rng);
-    m.y = 1000 * c[1] + mm(rng);
-    m.z = 1000 * c[2] + mm(rng);
-    m.a = c[3] + deg(rng);
-    m.b = c[4] + deg(rng);
-    m.c = c[5] + deg(rng);
-    if (out.sender->send(m))
+    if (out.sender->send(posestream::test::noisyPoseMessage(t, c, mm, deg, rng)))
       ++sent;
     else
       ++failed;
