@@ -15,5 +15,5 @@ p2pvs_add_test(test_part_chain SOURCES test_part_chain.cpp LIBS p2pvs_app TIMEOU
 if(TARGET p2pvs_parts)
   add_dependencies(test_part_chain p2pvs_parts) # the shipped flange's mesh
 endif()
-# The detector's bias at the servo's goal view on the machined preset (docs/breakmap.md#the-whole-chain-on-machined-metal).
+# The detector's bias at the servo's goal view (docs/breakmap.md#the-whole-chain-on-machined-metal).
 p2pvs_add_test(test_goal_view_bias SOURCES test_goal_view_bias.cpp LIBS p2pvs_app TIMEOUT 300)
