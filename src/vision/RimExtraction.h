@@ -66,11 +66,12 @@ DropoutClosing closeWallDropouts(const Cloud &cloud, std::vector<PixelClass> &la
   A far pixel (an opening pixel behind the wall by more than the fattening's jump, or without depth where its ray a
   jump behind the wall, put back on the wall along n, still falls in the opening) that the fattening left far has no
   surface nearer by the jump within r of it, so every pixel within r of it is truly off the wall: the wall pixels within
-  r of the far pixels are the ones the fattening made. The far pixels that count are those whose whole 3x3 square is
-  far, taken back out by one pixel (a morphological opening): a flying pixel (a depth drawn between the wall and the far
-  surface) or a dropout alone beside the rim, which has no such square, opens nothing. Where the bore's side is seen
-  just behind the wall there is no jump, nothing was fattened, and nothing is opened. Labels are unchanged with r = 0;
-  scratch is reused storage.
+  r of the far pixels are the ones the fattening made: every far pixel counts (a 3x3 morphological opening of the far
+  pixels, against flying pixels, was measured and dropped: docs/breakmap.md). A flying pixel (a depth drawn between
+  the wall and the far surface) and a pixel without depth that the fattening did not make (a grazing bore side past
+  the incidence term's limit, a material dropout) are far too and open true wall: docs/detector.md#edge-fattening says
+  by how much. Where the bore's side is seen just behind the wall there is no jump, nothing was fattened, and nothing is
+  opened. Labels are unchanged with r = 0; scratch is reused storage.
 */
 void unfattenOpenings(const Cloud &cloud, const CameraIntrinsics &K, const WallPlane &plane,
                       const HoleDetectorParams &params, const std::vector<PixelClass> &labels,
