@@ -17,3 +17,5 @@ if(TARGET p2pvs_parts)
 endif()
 # The detector's bias at the servo's goal view (docs/breakmap.md#the-whole-chain-on-machined-metal).
 p2pvs_add_test(test_goal_view_bias SOURCES test_goal_view_bias.cpp LIBS p2pvs_app TIMEOUT 300)
+add_executable(goal_view_bias goal_view_bias.cpp) # its measurement aid, not a test
+target_link_libraries(goal_view_bias PRIVATE p2pvs_app)
