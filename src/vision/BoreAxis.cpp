@@ -18,6 +18,7 @@
 #include <pcl/sample_consensus/ransac.h>
 #include <pcl/sample_consensus/sac_model_cylinder.h>
 
+#include "AxisBasis.h"
 #include "DepthCloud.h"
 
 namespace p2pvs
@@ -78,23 +79,13 @@ public:
   }
 };
 
-//! Two unit vectors orthogonal to the unit axis a and to each other (from the camera's x, or its y near it).
-std::pair<Eigen::Vector3d, Eigen::Vector3d> axisNormalBasis(const Eigen::Vector3d &a)
-{
-  Eigen::Vector3d f1 = Eigen::Vector3d::UnitX() - a.x() * a;
-  if (f1.norm() < 1e-3)
-    f1 = Eigen::Vector3d::UnitY() - a.y() * a;
-  f1.normalize();
-  return {f1, a.cross(f1)};
-}
-
 //! A point's geometric residual to a cylinder, |rho| - R, and its Jacobian (derived at setCylinderCovariance).
 struct CylinderResidual {
   double r = 0;
   Eigen::Matrix<double, 5, 1> J;
 };
 
-//! The residual of point p to the cylinder (c, a, R) in the basis (f1, f2) of axisNormalBasis(a); none on the axis.
+//! The residual of point p to the cylinder (c, a, R) in the basis (f1, f2) of basisAcross(a); none on the axis.
 std::optional<CylinderResidual> cylinderResidual(const Eigen::Vector3d &p, const Eigen::Vector3d &c,
                                                  const Eigen::Vector3d &a, double R, const Eigen::Vector3d &f1,
                                                  const Eigen::Vector3d &f2)
@@ -133,7 +124,7 @@ bool refineCylinder(const Cloud &points, const pcl::Indices &inliers, const Eige
   mean /= static_cast<double>(inliers.size());
   for (int it = 0; it < iterations; ++it) {
     c += a.dot(mean - c) * a; // the axis's point nearest the points: position and direction then decouple
-    const auto [f1, f2] = axisNormalBasis(a);
+    const auto [f1, f2] = basisAcross(a);
     Eigen::Matrix<double, 5, 5> JtJ = Eigen::Matrix<double, 5, 5>::Zero();
     Eigen::Matrix<double, 5, 1> Jtr = Eigen::Matrix<double, 5, 1>::Zero();
     for (const int i : inliers) {
@@ -252,7 +243,7 @@ void setCylinderCovariance(BoreAxis &b, const Cloud &points, const std::vector<i
   const int n = static_cast<int>(inliers.size());
   if (n <= 5)
     return;
-  const auto [f1, f2] = axisNormalBasis(a);
+  const auto [f1, f2] = basisAcross(a);
   Eigen::Matrix<double, 5, 5> information = Eigen::Matrix<double, 5, 5>::Zero();
   double sum = 0;
   for (int i : inliers) {

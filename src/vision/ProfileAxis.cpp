@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 
+#include "AxisBasis.h"
 #include "DepthCloud.h"
 #include "PixelFootprint.h"
 #include "RimExtraction.h"
@@ -18,16 +19,6 @@ namespace p2pvs
 
 namespace
 {
-
-//! Two unit vectors orthogonal to the unit axis a and to each other.
-std::pair<Eigen::Vector3d, Eigen::Vector3d> basisAcross(const Eigen::Vector3d &a)
-{
-  Eigen::Vector3d f1 = Eigen::Vector3d::UnitX() - a.x() * a;
-  if (f1.norm() < 1e-3)
-    f1 = Eigen::Vector3d::UnitY() - a.y() * a;
-  f1.normalize();
-  return {f1, a.cross(f1)};
-}
 
 //! The deepest points inside the mouth left out: within this many sigma_z and this much (m) of the deepest.
 constexpr double kBottomMarginSigmas = 4;

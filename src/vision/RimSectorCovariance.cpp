@@ -6,17 +6,16 @@
 
 #include <Eigen/Dense>
 
+#include "AxisBasis.h"
+
 namespace p2pvs
 {
 
 Eigen::Matrix3d rimSectorCovariance(const std::vector<RimPoint> &rim, const std::vector<int> &cluster,
                                     const Eigen::Vector3d &n, const RimCircle &circle, double thresholdPixels)
 {
-  Eigen::Vector3d e1 = Eigen::Vector3d::UnitX() - n.x() * n;
-  if (e1.norm() < 1e-6)
-    e1 = Eigen::Vector3d::UnitY() - n.y() * n;
-  e1.normalize();
-  const Eigen::Vector3d e2 = n.cross(e1);
+  const std::pair<Eigen::Vector3d, Eigen::Vector3d> basis = basisAcross(n);
+  const Eigen::Vector3d &e1 = basis.first, &e2 = basis.second; // a lambda below captures them
   const double threshold = thresholdPixels * circle.footprint;
   // A held radius is no unknown of the fit: the centre's two only.
   const int p = circle.radiusPinned ? 2 : 3;
