@@ -42,6 +42,7 @@
 #include "video/HoleOverlay.h"
 
 #include "support/RenderedPart.h"
+#include "support/RenderedWall.h"
 #include "support/SyntheticDepth.h"
 
 using namespace p2pvs;
@@ -171,9 +172,7 @@ int main(int argc, char **argv)
   D435Settings settings;
   settings.seed = seed;
   SimulatedD435 camera(scene, d435Camera(), settings);
-  const CameraModel model = d435Camera();
-  const CameraIntrinsics K{model.intrinsics.get_px(), model.intrinsics.get_py(),     model.intrinsics.get_u0(),
-                           model.intrinsics.get_v0(), static_cast<int>(model.width), static_cast<int>(model.height)};
+  const CameraIntrinsics K = detectorIntrinsics(d435Camera());
   std::FILE *csv = csvPath.empty() ? nullptr : std::fopen(csvPath.c_str(), "w");
   if (!csvPath.empty() && !csv)
     usage(("cannot write " + csvPath).c_str());

@@ -13,6 +13,7 @@
 #include <p2pvs/sim/SimulatedD435.h>
 #include <p2pvs/vision/HoleDetector.h>
 
+#include "support/RenderedWall.h"
 #include "support/SyntheticDepth.h"
 
 using namespace p2pvs;
@@ -35,9 +36,7 @@ Tally sweep(const std::string &config, int frames, unsigned seed, bool mouthAxis
   D435Settings settings;
   settings.seed = seed;
   SimulatedD435 camera(scene, d435Camera(), settings);
-  const CameraModel model = d435Camera();
-  const CameraIntrinsics K{model.intrinsics.get_px(), model.intrinsics.get_py(),     model.intrinsics.get_u0(),
-                           model.intrinsics.get_v0(), static_cast<int>(model.width), static_cast<int>(model.height)};
+  const CameraIntrinsics K = detectorIntrinsics(d435Camera());
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> distance(0.35, 0.6), angle(-20, 20), turn(-M_PI, M_PI), fraction(0, 0.4);
   HoleDetector detector;
