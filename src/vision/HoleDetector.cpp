@@ -490,6 +490,8 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
   Eigen::Matrix<double, 6, 6> S =
       detectionCovariance(wall, mouth, source, bore ? &*bore : nullptr, mouthSource,
                           active.boreMaxTiltDeg * M_PI / 180.0, across ? &*across : nullptr);
+  // The camera's edge artefacts (fattening, flying pixels) are declared: the rim is undone or gated, never exactly.
+  const bool edgeArtefacts = active.fattening.radiusPixels > 0 || active.flyingPixels;
   if (source == AxisSource::Unknown && active.expectedDiameter > 0) {
     // The free circle (no radius prior: the axis, and so the mouth's shape, is unknown) trades its radius against
     // its centre where only part of the rim is measured in depth; how far its radius is off the known one bounds
@@ -502,12 +504,11 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
     // fattened edge opposite the stereo shadow): the centre moved by about as much, which the fit cannot see.
     // With the camera's edge artefacts declared, a free radius off the hole's is that distortion itself, not noise
     // about it: the whole of it, as for the free circle above.
-    const bool edgeArtefacts = active.fattening.radiusPixels > 0 || active.flyingPixels;
     const double x = edgeArtefacts && !mouth.radiusPinned && active.expectedDiameter > 0
                          ? mouth.radius - active.expectedDiameter / 2
                          : mouth.radiusExcess;
     S.topLeftCorner<3, 3>() += x * x * (Eigen::Matrix3d::Identity() - plane->n * plane->n.transpose());
-    if (mouth.radiusPinned && (active.fattening.radiusPixels > 0 || active.flyingPixels)) {
+    if (mouth.radiusPinned && edgeArtefacts) {
       // Held to the known radius, a rim that the camera's edge artefacts (undone or gated, never exactly) left
       // ragged on one side hides its distortion from the radius: its centre moves by up to the rim's spread, which
       // the fit, taking the residuals as independent, divides by the points' number (docs/detector.md).
@@ -515,7 +516,7 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
           0.5 * mouth.rms * mouth.rms * (Eigen::Matrix3d::Identity() - plane->n * plane->n.transpose());
     }
   }
-  if (!d.mouthFromBore && (active.fattening.radiusPixels > 0 || active.flyingPixels)) {
+  if (!d.mouthFromBore && edgeArtefacts) {
     // The camera's edge artefacts leave the rim ragged over runs of points, not point by point (RimSectorCovariance.h).
     S.topLeftCorner<3, 3>() +=
         rimSectorCovariance(*holes[best].points, *holes[best].rim, plane->n, mouth, active.circleThresholdPixels);
