@@ -48,7 +48,7 @@ double inlierPull(const std::vector<double> &residuals, const std::vector<double
       break;
   }
   const double delta = centre - mean;
-  return std::sqrt(std::max(0.0, delta * delta - kWallPullSpread * meanVar));
+  return std::sqrt(std::max(0.0, delta * delta - kWallPullSpread * meanVar) + kWallPullUnseen * meanVar);
 }
 
 } // namespace p2pvs

@@ -22,8 +22,13 @@ namespace p2pvs
   difference of two estimates of the same centre, of variance (1 / e - 1) sum(sigma_i^2) / N^2 (e, the biweight's
   efficiency at the cut, about 0.5: kWallPullSpread = 1 / e - 1); what the plane's offset takes is the square
   beyond that,
-  \f[ b^2 = \max\!\Big(0,\ \delta^2 - \kappa \sum_i \sigma_i^2 / N^2\Big), \f]
-  so that a wall the noise alone explains gets next to nothing. Returns b (m).
+  \f[ b^2 = \max\!\Big(0,\ \delta^2 - \kappa \sum_i \sigma_i^2 / N^2\Big)
+           + \lambda \sum_i \sigma_i^2 / N^2, \f]
+  so that a wall the noise alone explains gets little beyond lambda. The second term is the pull the biweight cannot
+  see: wrong depths within its cut (a bead-blasted wall's 2 to 10 mm at 1 m, 0.5 to 2.6 sigma) weigh almost as the
+  wall's own points, and a share of a percent of them moves the mean by less than delta's own noise; lambda
+  (kWallPullUnseen) is the square of what remained, in units of the mean's standard deviation (docs/detector.md#a-
+  mirroring-walls-inliers). Returns b (m).
 */
 double inlierPull(const std::vector<double> &residuals, const std::vector<double> &sigma2);
 
@@ -31,5 +36,12 @@ double inlierPull(const std::vector<double> &residuals, const std::vector<double
 constexpr double kWallPullCut = 2.0;
 //! The variance of the biweight's centre less the mean's, in units of the mean's, on Gaussian noise (1 / e - 1).
 constexpr double kWallPullSpread = 1.1;
+/*!
+  The square of the one-sided pull the biweight does not see, in units of the mean's variance sum(sigma_i^2) / N^2:
+  on the bead-blasted wall's 60 frontal views (test_rendered_nees.cpp) the offset's error was +0.68 of its standard
+  deviation on average, its variance about it 0.98 of the model's: 0.68^2 = 0.45 of bias squared, which delta did not
+  find on 31 of the 60 views.
+*/
+constexpr double kWallPullUnseen = 0.45;
 
 } // namespace p2pvs

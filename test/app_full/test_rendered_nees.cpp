@@ -391,12 +391,13 @@ TEST(RenderedNees, OnMachinedMetalFrontally)
   checkRow(c, cameraOf(c), Row{kFrontal, 50, Held::AlongTheNormal}, "machined, frontal");
 }
 
-// Not held to 5%: 5 of 60 views beyond along the normal, the mouth 2 to 3 sigma off it, all on one side
-// (docs/detector.md#per-path-with-the-artefacts-on-issue-24).
+// The wall's wrong depths lie 2 to 10 mm behind it, 0.5 to 2.6 sigma at 1 m: before the pull's unseen part
+// (kWallPullUnseen, docs/detector.md#a-mirroring-walls-inliers) 5 of 60 views were beyond along the normal, all on
+// the far side, and the row was held to the counting rule (9).
 TEST(RenderedNees, OnBeadBlastedMetalFrontally)
 {
   const p2pvs::RunSpec c = withFinish(p2pvs::MaterialPreset::BeadBlasted);
-  checkRow(c, cameraOf(c), Row{kFrontal, 50, Held::AlongTheNormal, false}, "bead-blasted, frontal");
+  checkRow(c, cameraOf(c), Row{kFrontal, 50, Held::AlongTheNormal}, "bead-blasted, frontal");
 }
 
 // The whole chain's camera and wall (config/insertion_chain_machined.yaml): machined, a 1 mm chamfer, the break map's

@@ -65,3 +65,8 @@ p2pvs_add_test(test_vision_rim_sectors SOURCES test_rim_sectors.cpp LIBS p2pvs_v
   TEST_LABELS "fast:^RimSectorCovariance" TIMEOUT 60)
 target_include_directories(test_vision_rim_sectors PRIVATE ${PROJECT_SOURCE_DIR}/src/vision)
 target_include_directories(test_vision_rim_sectors SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+
+# inlierPull() on drawn walls with one-sided wrong depths (the room's private headers).
+p2pvs_add_test(test_vision_wall_pull SOURCES test_wall_pull.cpp LIBS p2pvs_vision
+  TEST_LABELS "fast:^WallPull" TIMEOUT 60)
+target_include_directories(test_vision_wall_pull PRIVATE ${PROJECT_SOURCE_DIR}/src/vision)
