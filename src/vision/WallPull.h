@@ -38,9 +38,9 @@ constexpr double kWallPullCut = 2.0;
 constexpr double kWallPullSpread = 1.1;
 /*!
   The square of the one-sided pull the biweight does not see, in units of the mean's variance sum(sigma_i^2) / N^2:
-  on the bead-blasted wall's 60 frontal views (test_rendered_nees.cpp) the offset's error was +0.68 of its standard
-  deviation on average, its variance about it 0.98 of the model's: 0.68^2 = 0.45 of bias squared, which delta did not
-  find on 31 of the 60 views.
+  on the bead-blasted wall's frontal views from 1.0 to 0.4 m (test_rendered_nees.cpp's 60, and 8 more sets of 60
+  noise seeds) the offset's error was +0.66 of its standard deviation on average (+0.49 to +0.82 a set), its variance
+  about that 1.01 of the model's: 0.66^2 = 0.44 of bias squared; on the test's own 60 views delta found none on 31.
 */
 constexpr double kWallPullUnseen = 0.45;
 
