@@ -27,8 +27,8 @@ namespace p2pvs
   so that a wall the noise alone explains gets little beyond lambda. The second term is the pull the biweight cannot
   see: wrong depths within its cut (a bead-blasted wall's 2 to 10 mm at 1 m, 0.5 to 2.6 sigma) weigh almost as the
   wall's own points, and a share of a percent of them moves the mean by less than delta's own noise; lambda
-  (kWallPullUnseen) is the square of what remained, in units of the mean's standard deviation (docs/detector.md#a-
-  mirroring-walls-inliers). Returns b (m).
+  (kWallPullUnseen) is the square of what remained, in units of the mean's standard deviation
+  (docs/detector.md#a-mirroring-walls-inliers). Returns b (m).
 */
 double inlierPull(const std::vector<double> &residuals, const std::vector<double> &sigma2);
 
@@ -40,7 +40,8 @@ constexpr double kWallPullSpread = 1.1;
   The square of the one-sided pull the biweight does not see, in units of the mean's variance sum(sigma_i^2) / N^2:
   on the bead-blasted wall's frontal views from 1.0 to 0.4 m (test_rendered_nees.cpp's 60, and 8 more sets of 60
   noise seeds) the offset's error was +0.66 of its standard deviation on average (+0.49 to +0.82 a set), its variance
-  about that 1.01 of the model's: 0.66^2 = 0.44 of bias squared; on the test's own 60 views delta found none on 31.
+  about that 1.01 of the model's: 0.66^2 = 0.44 of bias squared (0.68^2 = 0.46 on the test's own 60 views, where
+  delta found none on 31).
 */
 constexpr double kWallPullUnseen = 0.45;
 
