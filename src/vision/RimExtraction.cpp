@@ -195,14 +195,15 @@ void extractRimPoints(const Cloud &cloud, const std::vector<PixelClass> &labels,
     // opening pixel's, was not decided by its own depth noise (the opening pixel's depth is past the threshold
     // because of it as often as not), projected on the wall along the normal: on the mouth's circle if it shows the
     // bore's side, within a few pixels of the edge.
+    // With flying pixels (params.flyingPixels) no depth at the rim is the bore's side's for sure: a flying pixel reads
+    // a depth drawn between the wall and the far surface on either side of the true edge, and one taken as the bore's
+    // side, weighing some hundred pixel edges (rimEdgePixels), pulls the circle by its own error. The rim point is the
+    // pixel edge's (docs/detector.md#flying-pixels-at-the-rim).
+    if (params.flyingPixels) {
+      rim.push_back({edge, edge, po - pw, 0.5f * (uw + uo), 0.5f * (vw + vo), false, 0.0});
+      return;
+    }
     double depth = 0;
-    // With flying pixels (params.flyingPixels): a bore side seen behind the mouth lies, on the wall, no further into
-    // the opening than the opening pixel's ray, half a pair past the edge; a flying pixel where the wall hides the
-    // bore lies further in, by its depth times its ray's slope.
-    const Eigen::Vector3d pair = po - pw;
-    const auto tooFarIn = [&](const Eigen::Vector3d &c) {
-      return params.flyingPixels && (c - edge).dot(pair) > 0.5 * pair.squaredNorm();
-    };
     const auto project = [&](int u, int v, Eigen::Vector3d &out) {
       if (u < 0 || u >= W || v < 0 || v >= H)
         return false;
@@ -215,7 +216,7 @@ void extractRimPoints(const Cloud &cloud, const std::vector<PixelClass> &labels,
       // A fattened pixel (params.fattening) reads the wall: its depth is no bore side's.
       const double nearest = params.fattening.radiusPixels > 0 ? openingThreshold(params, b.z()) : 0.0;
       if (!(s > nearest) || s > kBoreSideDepthThresholds * openingThreshold(params, b.z()) ||
-          (c - edge).norm() > kBoreSideGatePixels * (po - pw).norm() || tooFarIn(c))
+          (c - edge).norm() > kBoreSideGatePixels * (po - pw).norm())
         return false;
       out = c;
       depth = s;
@@ -228,7 +229,7 @@ void extractRimPoints(const Cloud &cloud, const std::vector<PixelClass> &labels,
       const Eigen::Vector3d b(q.x, q.y, q.z);
       const double s = plane.signedDistance(b);
       const bool fattened = params.fattening.radiusPixels > 0 && !(s > openingThreshold(params, b.z()));
-      if (s < 2 * openingThreshold(params, b.z()) && !fattened && !tooFarIn(b - s * plane.n)) {
+      if (s < 2 * openingThreshold(params, b.z()) && !fattened) {
         p = b - s * plane.n;
         depth = s;
         fromDepth = true;

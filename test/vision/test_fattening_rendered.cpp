@@ -121,3 +121,45 @@ TEST(EdgeFattening, UndoneTheMouthOnTheBreakMapsTiltedViewsIsWithinAMillimetre)
               n, worst * 1000, worstAsRead * 1000);
   EXPECT_GT(worstAsRead, 1e-3) << "the case exists: as read, the fattening moves a centre beyond the millimetre";
 }
+
+TEST(EdgeFattening, WithFlyingPixelsTheMouthAt1m1And10DegIsWithinTheMapsMillimetre)
+{
+  // config/break_map.yaml's camera, all four artefacts: fattening 1 px, a tenth of the edge pixels flying, the
+  // 1/32 px disparity step, the incidence term. At 1.1 m a pixel is 2.6 mm on the wall, so the map's 1 mm is 0.39 px.
+  // A flying pixel's depth, drawn between the wall and the far surface, once passed for the bore's side behind the
+  // mouth and pulled the circle (docs/breakmap.md#the-fig-5-region-where-the-centres-error-comes-from): 2 of these 10
+  // frames were 1.15 and 1.90 mm off.
+  const Scene scene = test::renderedWall();
+  D435Settings settings;
+  settings.edgeSmearing = true;
+  settings.smearRadius = 1;
+  settings.flyingFraction = 0.1;
+  settings.disparityStep = 1.0 / 32;
+  settings.angleNoise = AngleNoise::Nguyen;
+  SimulatedD435 camera(scene, d435Camera(), settings);
+  const CameraIntrinsics K = test::detectorIntrinsics(d435Camera());
+  HoleDetectorParams params; // as detectorParamsFor() sets them from that camera
+  params.fattening.radiusPixels = settings.smearRadius;
+  params.fattening.jump = settings.smearJump;
+  params.flyingPixels = true;
+  params.noise.disparityStep = settings.disparityStep;
+  params.noise.fx = K.fx;
+  HoleDetector detector(params);
+  constexpr double kRange = 1.1, kAngle = 10;
+  const double a = kAngle * M_PI / 180;
+  const vpHomogeneousMatrix wMc =
+      scene.holes[0].wMh * test::scanPose(kRange * std::cos(a), kRange * std::sin(a), -kAngle, 0);
+  const vpHomogeneousMatrix cMh = wMc.inverse() * scene.holes[0].wMh;
+  const double footprint = kRange / K.fx;
+  double worst = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    camera.model().reseed(seed);
+    const HoleDetection d = detector.detect(camera.capture(wMc, false).depth.mm, K);
+    ASSERT_TRUE(d.found) << "seed " << seed << ": " << d.reason;
+    const double e = (d.cMh.getTranslationVector() - cMh.getTranslationVector()).frobeniusNorm();
+    EXPECT_LT(e, 1e-3) << "seed " << seed << ": " << e / footprint << " px";
+    worst = std::max(worst, e);
+  }
+  std::printf("1.1 m, 10 deg, the break map's camera, 10 frames: worst centre error %.3f mm (%.2f px)\n", worst * 1000,
+              worst / footprint);
+}
