@@ -55,6 +55,10 @@ DetectConfig loadDetectConfigFile(const std::string &path, std::optional<unsigne
     c.detector.fattening.jump = c.render.d435.settings.smearJump;
   }
   c.detector.flyingPixels = c.render.d435.settings.flyingFraction > 0;
+  c.detector.flyingFraction = c.render.d435.settings.flyingFraction;
+  c.detector.flyingJump = c.render.d435.settings.flyingJump;
+  if (c.render.d435.settings.angleNoise != AngleNoise::None)
+    c.detector.grazingLimit = c.render.d435.settings.grazingLimit;
   if (!root.childOrEmpty("detector").has("disparity_step"))
     c.detector.noise.disparityStep = c.render.d435.settings.disparityStep; // the rendered camera's, as the servo's
   c.fixture = readFixture(root);

@@ -30,6 +30,10 @@ HoleDetectorParams detectorParamsFor(const Scene &scene, const D435Config &d435)
     p.fattening.jump = d435.settings.smearJump;
   }
   p.flyingPixels = d435.settings.flyingFraction > 0;
+  p.flyingFraction = d435.settings.flyingFraction;
+  p.flyingJump = d435.settings.flyingJump;
+  if (d435.settings.angleNoise != AngleNoise::None)
+    p.grazingLimit = d435.settings.grazingLimit;
   p.noise.disparityStep = d435.settings.disparityStep; // 0 unless the camera's disparity is stepped
   return p;
 }

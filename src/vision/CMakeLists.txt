@@ -9,6 +9,7 @@ add_library(p2pvs_vision
   DepthRounding.cpp
   WallPull.cpp
   RimSectorCovariance.cpp
+  FlyingRimCovariance.cpp
   RimExtraction.cpp
   RimCircle.cpp
   MouthAcrossBore.cpp

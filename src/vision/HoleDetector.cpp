@@ -12,6 +12,7 @@
 #include "BoreAxis.h"
 #include "DepthCloud.h"
 #include "DetectionCovariance.h"
+#include "FlyingRimCovariance.h"
 #include "HolePose.h"
 #include "MouthAcrossBore.h"
 #include "PixelFootprint.h"
@@ -492,22 +493,36 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
                           active.boreMaxTiltDeg * M_PI / 180.0, across ? &*across : nullptr);
   // The camera's edge artefacts (fattening, flying pixels) are declared: the rim is undone or gated, never exactly.
   const bool edgeArtefacts = active.fattening.radiusPixels > 0 || active.flyingPixels;
+  // With flying pixels declared the rim is the pixel edges' only: where the bore's side is seen and where pixels fly
+  // it is off in a way its residuals do not show (FlyingRimCovariance.h). The radius the model moves is no
+  // distortion left unexplained (the radius terms below).
+  EdgeOnlyRimTerm edgeOnly;
+  if (!d.mouthFromBore && active.flyingPixels)
+    edgeOnly = edgeOnlyRimTerm(*holes[best].points, *holes[best].rim, plane->n, mouth, active.circleThresholdPixels,
+                               edgeOnlyRimModel(active));
+  // Where the rim's radius is off the hole's: in the wall, or, where the edge-only rim's model moved the centre by half
+  // a pixel or more, along the model's move (its pattern, of another size than the model's, moves the centre along it).
+  const auto radiusOff = [&](double x) -> Eigen::Matrix3d {
+    const double shift = edgeOnly.centreShift.norm();
+    if (shift >= 0.5 * mouth.footprint)
+      return x * x / (shift * shift) * edgeOnly.centreShift * edgeOnly.centreShift.transpose();
+    return x * x * (Eigen::Matrix3d::Identity() - plane->n * plane->n.transpose());
+  };
   if (source == AxisSource::Unknown && active.expectedDiameter > 0) {
     // The free circle (no radius prior: the axis, and so the mouth's shape, is unknown) trades its radius against
     // its centre where only part of the rim is measured in depth; how far its radius is off the known one bounds
     // how far that moved the centre, in the wall (on the approach's whole frames it was 0.7 to 1 mm off at 0.9 m,
     // 2 to 3 times the fit's own spread: RenderedNees.AWholeFrameDetectionAlongTheApproachIsConsistent).
-    const double dR = mouth.radius - active.expectedDiameter / 2;
-    S.topLeftCorner<3, 3>() += dR * dR * (Eigen::Matrix3d::Identity() - plane->n * plane->n.transpose());
+    S.topLeftCorner<3, 3>() += radiusOff(mouth.radius - active.expectedDiameter / 2 - edgeOnly.radiusShift);
   } else if (!d.mouthFromBore) {
     // A rim of another radius than the hole's, beyond the fit's spread, was eroded or grown on one side (a
     // fattened edge opposite the stereo shadow): the centre moved by about as much, which the fit cannot see.
     // With the camera's edge artefacts declared, a free radius off the hole's is that distortion itself, not noise
     // about it: the whole of it, as for the free circle above.
     const double x = edgeArtefacts && !mouth.radiusPinned && active.expectedDiameter > 0
-                         ? mouth.radius - active.expectedDiameter / 2
+                         ? mouth.radius - active.expectedDiameter / 2 - edgeOnly.radiusShift
                          : mouth.radiusExcess;
-    S.topLeftCorner<3, 3>() += x * x * (Eigen::Matrix3d::Identity() - plane->n * plane->n.transpose());
+    S.topLeftCorner<3, 3>() += radiusOff(x);
     if (mouth.radiusPinned && edgeArtefacts) {
       // Held to the known radius, a rim that the camera's edge artefacts (undone or gated, never exactly) left
       // ragged on one side hides its distortion from the radius: its centre moves by up to the rim's spread, which
@@ -518,8 +533,12 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
   }
   if (!d.mouthFromBore && edgeArtefacts) {
     // The camera's edge artefacts leave the rim ragged over runs of points, not point by point (RimSectorCovariance.h).
-    S.topLeftCorner<3, 3>() +=
-        rimSectorCovariance(*holes[best].points, *holes[best].rim, plane->n, mouth, active.circleThresholdPixels);
+    const Eigen::Matrix3d sectors =
+        rimSectorCovariance(*holes[best].points, *holes[best].rim, plane->n, mouth, active.circleThresholdPixels,
+                            edgeOnly.pattern.empty() ? nullptr : &edgeOnly.pattern);
+    S.topLeftCorner<3, 3>() += sectors;
+    if (active.flyingPixels)
+      S.topLeftCorner<3, 3>() += edgeOnlyRimShare(edgeOnly, sectors);
   }
   if (dropouts.closed && mouth.inliers > 0) {
     // A closed wall's rim is ragged where few of its pixels were measured, and the raggedness is shared by the rim

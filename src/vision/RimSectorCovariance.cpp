@@ -12,7 +12,8 @@ namespace p2pvs
 {
 
 Eigen::Matrix3d rimSectorCovariance(const std::vector<RimPoint> &rim, const std::vector<int> &cluster,
-                                    const Eigen::Vector3d &n, const RimCircle &circle, double thresholdPixels)
+                                    const Eigen::Vector3d &n, const RimCircle &circle, double thresholdPixels,
+                                    const std::vector<double> *pattern)
 {
   const std::pair<Eigen::Vector3d, Eigen::Vector3d> basis = basisAcross(n);
   const Eigen::Vector3d &e1 = basis.first, &e2 = basis.second; // a lambda below captures them
@@ -29,16 +30,19 @@ Eigen::Matrix3d rimSectorCovariance(const std::vector<RimPoint> &rim, const std:
     const Eigen::Vector3d d = q - circle.centre;
     return Eigen::Vector2d(d.dot(e1), d.dot(e2));
   };
-  for (int i : cluster) {
+  for (std::size_t k = 0; k < cluster.size(); ++k) {
+    const int i = cluster[k];
     Eigen::Vector2d d = flat(rim[i].p);
     if (rim[i].fromDepth && std::abs(d.norm() - circle.radius) > threshold) {
       const Eigen::Vector2d edge = flat(rim[i].onEdge);
       if (std::abs(edge.norm() - circle.radius) <= threshold)
         d = edge;
     }
-    const double r = d.norm() - circle.radius;
+    double r = d.norm() - circle.radius;
     if (!(d.norm() > 0) || std::abs(r) > threshold)
       continue;
+    if (pattern)
+      r -= (*pattern)[k];
     const Eigen::Vector3d J(-d.x() / d.norm(), -d.y() / d.norm(), p == 3 ? -1.0 : 0.0);
     A += J * J.transpose();
     const int g =

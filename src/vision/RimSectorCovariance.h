@@ -23,10 +23,13 @@ namespace p2pvs
       A = \sum_i J_i J_i^T, \f]
   is compared with the independent residuals' \f$\Sigma_0 = \hat s^2 A^{-1}\f$ on the same points: the centre gets
   the part of \f$\Sigma_s - \Sigma_0\f$ with positive eigenvalues, in the wall (camera frame, m^2, rank 2). A rim
-  whose residuals are independent gets next to nothing.
+  whose residuals are independent gets next to nothing. With pattern (one value a cluster point, in its order), each
+  residual is taken less its pattern value first: a raggedness a model explains (EdgeOnlyRimTerm::pattern, whose own
+  term covers it) is not shared noise.
 */
 Eigen::Matrix3d rimSectorCovariance(const std::vector<RimPoint> &rim, const std::vector<int> &cluster,
-                                    const Eigen::Vector3d &n, const RimCircle &circle, double thresholdPixels);
+                                    const Eigen::Vector3d &n, const RimCircle &circle, double thresholdPixels,
+                                    const std::vector<double> *pattern = nullptr);
 
 //! The sectors the rim's residuals are grouped by (each 22.5 degrees of the mouth).
 constexpr int kRimSectors = 16;

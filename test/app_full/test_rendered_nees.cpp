@@ -165,9 +165,16 @@ ApproachNees approachNees(const p2pvs::RunSpec &c, const p2pvs::D435Settings &se
       t.normalize();
       const vpColVector ev{e[0], e[1], e[2]};
       const vpColVector across = vpColVector::crossProd(wallN, t);
-      std::printf("  view %2d: tilt %.1f deg, error along it %+.3f mm, across %+.3f mm, along n %+.3f mm\n", k,
-                  std::asin(std::min(1.0, sinTilt)) * 180 / M_PI, 1e3 * vpColVector::dotProd(ev, t),
-                  1e3 * vpColVector::dotProd(ev, across), 1e3 * vpColVector::dotProd(ev, wallN));
+      vpMatrix C(3, 3);
+      for (unsigned i = 0; i < 3; ++i)
+        for (unsigned j = 0; j < 3; ++j)
+          C[i][j] = det.covariance[i][j];
+      const auto sigmaAlong = [&](const vpColVector &a) { return std::sqrt(vpColVector::dotProd(a, C * a)); };
+      std::printf(
+          "  view %2d: tilt %.1f deg, error along it %+.3f mm (sigma %.3f), across %+.3f mm (sigma %.3f), along "
+          "n %+.3f mm\n",
+          k, std::asin(std::min(1.0, sinTilt)) * 180 / M_PI, 1e3 * vpColVector::dotProd(ev, t), 1e3 * sigmaAlong(t),
+          1e3 * vpColVector::dotProd(ev, across), 1e3 * sigmaAlong(across), 1e3 * vpColVector::dotProd(ev, wallN));
     }
     if (print && std::getenv("P2PVS_PRINT_SIGMA")) {
       // The mouth's error along the wall's normal and in the wall, each beside its standard deviation.

@@ -179,13 +179,20 @@ struct HoleDetectorParams {
     The sensor gives flying pixels (D435Settings::flyingFraction > 0): a share of the pixels at a depth edge read a
     depth between the two surfaces. Where the wall hides the bore, such a pixel beside the rim passes for the bore's
     side seen behind the mouth, and its point, projected on the wall, lies inside the mouth by its depth times the
-    ray's slope, with the weight of a point measured in depth. With this set, a rim point is taken from depth only
-    where it lies no further into the opening than the opening pixel's own ray on the wall (half a pixel past the
-    edge, as a bore's side seen behind the mouth does), else the pixel edge is the rim point
-    (docs/detector.md#flying-pixels-at-the-rim). A bore drilled at an angle puts some of its side's points further
-    in than that, which this then gives up. false: not told (the default).
+    ray's slope, with the weight of a point measured in depth. With this set, no rim point is taken from depth: each
+    is the pixel edge's (docs/detector.md#flying-pixels-at-the-rim), and the centre's covariance gets the edge-only
+    rim's term (FlyingRimCovariance.h). false: not told (the default).
   */
   bool flyingPixels = false;
+  //! The share of a depth edge's pixels that fly (D435Settings::flyingFraction), for the edge-only rim's covariance
+  //! (FlyingRimCovariance.h): it sets how often the rim is bumped out. 0: not told (the default).
+  double flyingFraction = 0;
+  //! m; the step at an edge from which its pixels fly (D435Settings::flyingJump), for the same covariance.
+  double flyingJump = 0.02;
+  //! rad; beyond this incidence a surface reads no depth (D435Settings::grazingLimit, when the camera's incidence
+  //! term is on): the bore's side seen at grazing incidence is an opening, for the edge-only rim's covariance
+  //! (FlyingRimCovariance.h). Default: a right angle (not told).
+  double grazingLimit = 1.5707963267948966;
 };
 
 } // namespace p2pvs
