@@ -65,3 +65,9 @@ p2pvs_add_test(test_vision_rim_sectors SOURCES test_rim_sectors.cpp LIBS p2pvs_v
   TEST_LABELS "fast:^RimSectorCovariance" TIMEOUT 60)
 target_include_directories(test_vision_rim_sectors PRIVATE ${PROJECT_SOURCE_DIR}/src/vision)
 target_include_directories(test_vision_rim_sectors SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+
+# edgeOnlyRimTerm() against a Monte Carlo of its model (the room's private headers).
+p2pvs_add_test(test_vision_flying_rim SOURCES test_flying_rim.cpp LIBS p2pvs_vision_test_support
+  TEST_LABELS "fast:^FlyingRimCovariance" TIMEOUT 60)
+target_include_directories(test_vision_flying_rim PRIVATE ${PROJECT_SOURCE_DIR}/src/vision)
+target_include_directories(test_vision_flying_rim SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
