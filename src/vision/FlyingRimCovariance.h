@@ -55,17 +55,21 @@ struct EdgeOnlyRimTerm {
     unless the bore's side is seen there beyond the grazing limit (its incidence cosine, \f$ t \cdot u \f$ for the
     unit ray, below the limit's): it reads no depth, is an opening pixel, and the label edge is the mouth's.
   - **The flying pixels' bumps.** Where the step at the edge is deeper than the flying jump (the hidden half, where
-    the wall hides the bore, and near the seen half's ends: \f$ \tau + F / (2\tan\alpha_r) > \f$ jump), the wall
-    pixel of a pair flies with probability f and reads far: the rim moves out by 1 + r pixels (r the fattening
-    undone, which opens the wall pixel beyond it too); the fattened pixel flies with the same probability and the
-    undoing opens the wall pixel: out by r. The bump along the pair is b with mean
-    \f$ \mu = f(1 + 2r) \f$ and second moment \f$ m_2 = f((1 + r)^2 + r^2) \f$ pixels (f and 1 px without
-    fattening); radially it is that times the pair's length along u, \f$ \ell_k = |p_k \cdot u| \f$.
+    the wall hides the bore, and near the seen half's ends: \f$ \tau + F / (2\tan\alpha_r) > \f$ jump), a pixel of
+    the pair flies with probability f and reads a depth drawn between the wall's and the far surface's, the bore's
+    far side 2R / tan(alpha) behind the wall: far (a jump behind it) with probability
+    \f$ p = 1 - \text{jump} \tan\alpha / (2R) \f$. A far pixel makes the fattening's undoing (radius r) open the
+    (2r + 1)^2 square about it: a flown wall pixel moves the rim out by 1 + r pixels, a flown fattened pixel by 1,
+    each over a run of w = 2r + 1 pairs; a wall pixel flown short of far is an opening pixel: 1, at its pair alone.
+    A pair takes the largest bump that reaches it, with \f$ a = 1 - (1 - pf)^w \f$:
+    \f$ P(1 + r) = a,\ P(1) = (1 - a)\,a + (1 - a)(1 - (1 - a)a)(1 - p) f \f$, hence its mean \f$ \mu \f$ and second
+  moment \f$ m_2 \f$ in pixels (without fattening \f$ \mu = m_2 = f \f$, w = 1); radially it is that times the pair's
+    length along u, \f$ \ell_k = |p_k \cdot u| \f$. A run's points share their bump: the spread counts w times.
 
   With the least squares of the fit (its Jacobian \f$ J_k = (-u_k, -1) \f$, or without the radius when it is
   held), \f$ A = \sum J_k J_k^T \f$, the centre's bias and spread are
   \f[ \beta = [A^{-1} \textstyle\sum_k J_k (\delta_k + \mu \ell_k)]_{c}, \qquad
-      S = [A^{-1} (\textstyle\sum_k J_k J_k^T (m_2 - \mu^2) \ell_k^2) A^{-1}]_{cc}, \f]
+      S = [A^{-1} (\textstyle\sum_k J_k J_k^T\, w (m_2 - \mu^2) \ell_k^2) A^{-1}]_{cc}, \f]
   over the rim's points within thresholdPixels footprints of the circle; the term is
   \f$ \beta \beta^T + S \f$ in the wall (camera frame, m^2, rank 2). The bias is not taken off the centre (the pose
   is the detector's); the covariance covers it. A frontal view (\f$ \alpha \to 0 \f$, bumps all round) gets the
