@@ -25,6 +25,8 @@ constexpr double kBoreSideGatePixels = 6;
 //! ... and how deep behind the wall it may be, in opening thresholds: a point far deeper is the bore's far side or
 //! its bottom, and on a bore drilled at an angle the normal's projection is off the mouth by the depth times the tilt.
 constexpr double kBoreSideDepthThresholds = 6;
+//! With flying pixels declared, a far pixel with the wall on this many of its four sides is taken as flying, not far.
+constexpr int kFlyingWallSides = 3;
 } // namespace
 
 void classifyPixels(const Cloud &cloud, const WallPlane &plane, const HoleDetectorParams &params,
@@ -170,6 +172,22 @@ void unfattenOpenings(const Cloud &cloud, const CameraIntrinsics &K, const WallP
         continue;
       far[i] = openingAt((jump - plane.offset) / along * ray - jump * plane.n);
     }
+  // A flying pixel read far opens true wall round it: a flying wall pixel at the rim, with the wall on the one side
+  // and a fattened pixel (read as wall) on the other, opens the wall beyond it, a bump of 1 + r px; a flying fattened
+  // pixel opens the true wall pixel beside it. Each has the wall on three or four of its sides, which a far pixel
+  // the fattening left far (the wall within r of it fattened, the rest of the opening far) has only at a lone corner
+  // of the opening's outline (docs/breakmap.md#flying-pixels-read-far).
+  if (params.flyingPixels)
+    for (int v = 1; v + 1 < height; ++v)
+      for (int u = 1; u + 1 < width; ++u) {
+        const std::size_t i = static_cast<std::size_t>(v) * width + u;
+        if (!far[i] || !std::isfinite(cloud[i].z))
+          continue;
+        const int walls = (labels[i - 1] == PixelClass::Wall) + (labels[i + 1] == PixelClass::Wall) +
+                          (labels[i - width] == PixelClass::Wall) + (labels[i + width] == PixelClass::Wall);
+        if (walls >= kFlyingWallSides)
+          far[i] = 0;
+      }
   std::vector<std::uint32_t> sum;
   integrate(width, height, labels, true, far, sum);
   // A wall pixel within r of a far pixel.

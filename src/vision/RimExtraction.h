@@ -70,8 +70,13 @@ DropoutClosing closeWallDropouts(const Cloud &cloud, std::vector<PixelClass> &la
   pixels, against flying pixels, was measured and dropped: docs/breakmap.md). A flying pixel (a depth drawn between
   the wall and the far surface) and a pixel without depth that the fattening did not make (a grazing bore side past
   the incidence term's limit, a material dropout) are far too and open true wall: docs/detector.md#edge-fattening says
-  by how much. Where the bore's side is seen just behind the wall there is no jump, nothing was fattened, and nothing is
-  opened. Labels are unchanged with r = 0; scratch is reused storage.
+  by how much. With flying pixels declared (HoleDetectorParams::flyingPixels), a far pixel with depth that has the wall
+  on three or four of its 4-neighbours is taken as a flying one, not far, and opens nothing: read far, a flying wall
+  pixel at the rim (the wall on one side, a fattened pixel on the other) opened the wall beyond it, a bump of 1 + r px
+  and 2r + 1 px wide, and a flying fattened pixel the true wall beside it; a far pixel the fattening left far has the
+  wall on three sides only at a lone corner of the opening's outline (docs/breakmap.md#flying-pixels-read-far). Where
+  the bore's side is seen just behind the wall there is no jump, nothing was fattened, and nothing is opened. Labels
+  are unchanged with r = 0; scratch is reused storage.
 */
 void unfattenOpenings(const Cloud &cloud, const CameraIntrinsics &K, const WallPlane &plane,
                       const HoleDetectorParams &params, const std::vector<PixelClass> &labels,

@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -162,4 +164,80 @@ TEST(EdgeFattening, WithFlyingPixelsTheMouthAt1m1And10DegIsWithinTheMapsMillimet
   }
   std::printf("1.1 m, 10 deg, the break map's camera, 10 frames: worst centre error %.3f mm (%.2f px)\n", worst * 1000,
               worst / footprint);
+}
+
+TEST(EdgeFattening, WithFlyingPixelsAFlyingPixelMovesTheRimByNoMoreThanItsOwnPixel)
+{
+  // The break map's camera (config/break_map.yaml: fattening 1 px, a tenth of the edge pixels flying, the 1/32 px
+  // disparity step, the incidence term) at the matte Fig. 5 region's far cells, where 1 mm is 0.4 px. The flying
+  // pixels are drawn from their own stream, so the same seed without them is the same frame with none flying: the
+  // rim points' mean distance to the true mouth, with them less without them, is what they move the rim by. A flying
+  // pixel opens at most itself, a one-pixel bump outwards on a tenth of the rim's pixels at most: a tenth of a pixel
+  // on average. Read far, it opened the fattening's radius round it too, a bump of 2 px and 3 px wide
+  // (docs/breakmap.md#flying-pixels-read-far): 0.3 px.
+  const Scene scene = test::renderedWall();
+  D435Settings settings;
+  settings.edgeSmearing = true;
+  settings.smearRadius = 1;
+  settings.flyingFraction = 0.1;
+  settings.disparityStep = 1.0 / 32;
+  settings.angleNoise = AngleNoise::Nguyen;
+  D435Settings none = settings;
+  none.flyingFraction = 0;
+  SimulatedD435 flying(scene, d435Camera(), settings), still(scene, d435Camera(), none);
+  const CameraIntrinsics K = test::detectorIntrinsics(d435Camera());
+  HoleDetectorParams params; // as detectorParamsFor() sets them from the flying camera, for both frames
+  params.fattening.radiusPixels = settings.smearRadius;
+  params.fattening.jump = settings.smearJump;
+  params.flyingPixels = true;
+  params.noise.disparityStep = settings.disparityStep;
+  params.noise.fx = K.fx;
+  double added = 0, worst = 0;
+  int frames = 0;
+  for (const double range : {1.0, 1.2})
+    for (const double angle : {5.0, 10.0})
+      for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        const double a = angle * M_PI / 180;
+        const vpHomogeneousMatrix wMc =
+            scene.holes[0].wMh * test::scanPose(range * std::cos(a), range * std::sin(a), -angle, 0);
+        const vpHomogeneousMatrix cMh = wMc.inverse() * scene.holes[0].wMh;
+        const Eigen::Vector3d centre(cMh[0][3], cMh[1][3], cMh[2][3]), n(cMh[0][2], cMh[1][2], cMh[2][2]);
+        const double footprint = range / K.fx;
+        double mean[2] = {0, 0};
+        for (int k = 0; k < 2; ++k) {
+          SimulatedD435 &camera = k == 0 ? flying : still;
+          camera.model().reseed(seed);
+          Cloud cloud;
+          depthToCloud(camera.capture(wMc, false).depth.mm, K, 0.001, cloud);
+          std::string why;
+          const std::optional<WallPlane> plane = fitWallPlane(cloud, params, why);
+          ASSERT_TRUE(plane) << why;
+          std::vector<PixelClass> labels, rimLabels;
+          std::vector<std::uint32_t> scratch;
+          std::vector<RimPoint> rim;
+          classifyPixels(cloud, *plane, params, labels);
+          unfattenOpenings(cloud, K, *plane, params, labels, rimLabels, scratch);
+          extractRimPoints(cloud, rimLabels, K, *plane, params, rim);
+          int points = 0;
+          for (const RimPoint &q : rim) {
+            Eigen::Vector3d d = q.p - centre;
+            d -= n * n.dot(d);
+            const double residual = d.norm() - 0.025;
+            if (std::abs(residual) > 0.006) // the rims of other edges in view
+              continue;
+            mean[k] += residual / footprint;
+            ++points;
+          }
+          ASSERT_GT(points, 40) << range << " m, " << angle << " deg, seed " << seed;
+          mean[k] /= points;
+        }
+        added += mean[0] - mean[1];
+        worst = std::max(worst, mean[0] - mean[1]);
+        ++frames;
+      }
+  added /= frames;
+  std::printf("1.0 and 1.2 m, 5 and 10 deg, %d frames: the flying pixels move the rim outwards by %+.3f px on "
+              "average, %+.3f px at worst\n",
+              frames, added, worst);
+  EXPECT_LT(added, settings.flyingFraction);
 }
