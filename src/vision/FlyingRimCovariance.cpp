@@ -18,7 +18,6 @@ EdgeOnlyRimModel edgeOnlyRimModel(const HoleDetectorParams &params)
   m.noise = params.noise;
   m.flyingFraction = params.flyingFraction;
   m.flyingJump = params.flyingJump;
-  m.fatteningRadius = params.fattening.radiusPixels;
   m.grazingLimit = params.grazingLimit;
   return m;
 }
@@ -31,20 +30,15 @@ EdgeOnlyRimTerm edgeOnlyRimTerm(const std::vector<RimPoint> &rim, const std::vec
   const Eigen::Vector3d &e1 = basis.first, &e2 = basis.second;
   const double threshold = thresholdPixels * circle.footprint;
   const bool pinned = circle.radiusPinned;
-  const double f = model.flyingFraction, r = model.fatteningRadius;
-  // A flying pixel's depth is drawn between the wall's and the far surface's: on the hidden side, the bore's far side
-  // across the mouth, 2R / tan(alpha) behind the wall. It reads far (a jump behind the wall, and the undoing opens
-  // the (2r + 1)^2 square about it) with probability p; else it is only an opening pixel.
+  const double f = model.flyingFraction;
+  // A flown wall pixel beside the rim reads a depth drawn between the wall's and the far surface's, on the hidden side
+  // the bore's far side, 2R / tan(alpha) behind the wall; beyond the labels' threshold it is an opening pixel and
+  // moves its pair out by one pixel. With the wall on three or four of its sides it opens nothing round it
+  // (unfattenOpenings), and a flown fattened pixel changes nothing: one pixel, at the pair alone.
   const Eigen::Vector3d sight = circle.centre.normalized();
   const double tanSight = (sight - sight.dot(n) * n).norm() / std::max(1e-9, std::abs(sight.dot(n)));
-  const double p = std::clamp(1 - model.flyingJump * tanSight / (2 * circle.radius), 0.0, 1.0);
-  // A pair is moved out by the largest of the bumps that reach it: 1 + r where a wall pixel within r along the rim
-  // flew far, else 1 where a fattened pixel did, else 1 where the wall pixel flew to an opening depth short of far.
-  const double w = 2 * r + 1, far = p * f;
-  const double wall = 1 - std::pow(1 - far, w), fattened = (1 - wall) * (1 - std::pow(1 - far, w));
-  const double near = (1 - wall) * (1 - fattened) * (1 - p) * f;
-  const double mu = r > 0 ? (1 + r) * wall + fattened + near : f;
-  const double m2 = r > 0 ? (1 + r) * (1 + r) * wall + fattened + near : f;
+  const double tauCentre = model.openingSigmas * model.noise.sigma(circle.centre.z()) + model.noise.quantisation;
+  const double mu = f * std::clamp(1 - tauCentre * tanSight / (2 * circle.radius), 0.0, 1.0), m2 = mu;
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero(), spread = Eigen::Matrix3d::Zero();
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();
   int inliers = 0;
@@ -52,6 +46,7 @@ EdgeOnlyRimTerm edgeOnlyRimTerm(const std::vector<RimPoint> &rim, const std::vec
   term.pattern.assign(cluster.size(), 0.0);
   std::vector<Eigen::Vector3d> jacobians(cluster.size(), Eigen::Vector3d::Zero());
   std::vector<bool> on(cluster.size(), false);
+  std::vector<double> residuals(cluster.size(), 0.0);
   for (std::size_t k = 0; k < cluster.size(); ++k) {
     const int i = cluster[k];
     const RimPoint &q = rim[i];
@@ -74,9 +69,10 @@ EdgeOnlyRimTerm edgeOnlyRimTerm(const std::vector<RimPoint> &rim, const std::vec
     double variance = 0;
     if (flies && f > 0) {
       delta += mu * length;
-      variance = w * (m2 - mu * mu) * length * length;
+      variance = (m2 - mu * mu) * length * length;
     }
     const Eigen::Vector3d J(-d.x() / rho, -d.y() / rho, pinned ? 0.0 : -1.0);
+    residuals[k] = rho - circle.radius;
     jacobians[k] = J;
     term.pattern[k] = delta;
     on[k] = true;
@@ -103,11 +99,22 @@ EdgeOnlyRimTerm edgeOnlyRimTerm(const std::vector<RimPoint> &rim, const std::vec
     if (on[k])
       term.pattern[k] += jacobians[k].dot(step);
   const Eigen::Matrix2d S = (inverse * spread * inverse).topLeftCorner<2, 2>();
+  // The fit's residual scale took the model's pattern for noise: what it added, s^2 less the scale of the residuals
+  // less the pattern, times the centre's block of A^{-1} (the fit's weights are alike on a rim of pixel edges).
+  double squares = 0, left = 0;
+  for (std::size_t k = 0; k < cluster.size(); ++k)
+    if (on[k]) {
+      squares += residuals[k] * residuals[k];
+      left += (residuals[k] - term.pattern[k]) * (residuals[k] - term.pattern[k]);
+    }
+  const int dof = pinned ? 2 : 3;
+  const Eigen::Matrix2d scaleExcess = std::max(0.0, squares - left) / (inliers - dof) * inverse.topLeftCorner<2, 2>();
 
   Eigen::Matrix<double, 3, 2> E;
   E << e1, e2;
   term.covariance = E * (bias * bias.transpose() + S) * E.transpose();
   term.spread = E * S * E.transpose();
+  term.fitScaleExcess = E * scaleExcess * E.transpose();
   term.centreShift = E * bias;
   term.radiusShift = pinned ? 0.0 : step.z();
   return term;
@@ -116,7 +123,7 @@ EdgeOnlyRimTerm edgeOnlyRimTerm(const std::vector<RimPoint> &rim, const std::vec
 Eigen::Matrix3d edgeOnlyRimShare(const EdgeOnlyRimTerm &term, const Eigen::Matrix3d &sectors)
 {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> beyond(term.spread - sectors);
-  return term.covariance - term.spread +
+  return term.covariance - term.spread - term.fitScaleExcess +
          beyond.eigenvectors() * beyond.eigenvalues().cwiseMax(0.0).asDiagonal() * beyond.eigenvectors().transpose();
 }
 

@@ -18,7 +18,6 @@ struct EdgeOnlyRimModel {
   DepthNoiseModel noise;     //!< sigma_z and the quantisation at a depth (the threshold's)
   double flyingFraction = 0; //!< the share of depth-edge pixels that fly (HoleDetectorParams::flyingFraction)
   double flyingJump = 0.02;  //!< m; a step this deep or more makes its pixels fly (HoleDetectorParams::flyingJump)
-  int fatteningRadius = 0;   //!< px; the fattening the detector undoes (EdgeFattening::radiusPixels)
   //! rad; beyond this incidence a surface reads no depth (HoleDetectorParams::grazingLimit)
   double grazingLimit = 1.5707963267948966;
 };
@@ -33,6 +32,13 @@ struct EdgeOnlyRimTerm {
   //! S alone, the bumps' spread (camera frame, m^2, rank 2): the share of covariance that a rim sector term, which
   //! sees the same runs of bumped points in the residuals, also estimates
   Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+  /*!
+    What the circle fit's own covariance \f$ \hat s^2 A^{-1} \f$ (RimCircle::centreCovariance) took for noise that
+    is the model's pattern: \f$ \max(0, \sum r_k^2 - \sum (r_k - p_k)^2) / (N - 3)\, [A^{-1}]_{cc} \f$ over the
+    points on the circle (camera frame, m^2, rank 2; N - 2 with the radius held). The pattern is covered by
+    \f$ \beta\beta^T \f$ and the sectors; counted in the residual scale too it is counted twice.
+  */
+  Eigen::Matrix3d fitScaleExcess = Eigen::Matrix3d::Zero();
   Eigen::Vector3d centreShift = Eigen::Vector3d::Zero(); //!< the model's mean move of the centre, in the wall (m)
   //! The model's mean change of the free radius (m; 0 when the radius is held): a radius off the hole's by this much
   //! is the model's, not a distortion it leaves unexplained.
@@ -55,21 +61,19 @@ struct EdgeOnlyRimTerm {
     unless the bore's side is seen there beyond the grazing limit (its incidence cosine, \f$ t \cdot u \f$ for the
     unit ray, below the limit's): it reads no depth, is an opening pixel, and the label edge is the mouth's.
   - **The flying pixels' bumps.** Where the step at the edge is deeper than the flying jump (the hidden half, where
-    the wall hides the bore, and near the seen half's ends: \f$ \tau + F / (2\tan\alpha_r) > \f$ jump), a pixel of
-    the pair flies with probability f and reads a depth drawn between the wall's and the far surface's, the bore's
-    far side 2R / tan(alpha) behind the wall: far (a jump behind it) with probability
-    \f$ p = 1 - \text{jump} \tan\alpha / (2R) \f$. A far pixel makes the fattening's undoing (radius r) open the
-    (2r + 1)^2 square about it: a flown wall pixel moves the rim out by 1 + r pixels, a flown fattened pixel by 1,
-    each over a run of w = 2r + 1 pairs; a wall pixel flown short of far is an opening pixel: 1, at its pair alone.
-    A pair takes the largest bump that reaches it, with \f$ a = 1 - (1 - pf)^w \f$:
-    \f$ P(1 + r) = a,\ P(1) = (1 - a)\,a + (1 - a)(1 - (1 - a)a)(1 - p) f \f$, hence its mean \f$ \mu \f$ and second
-  moment \f$ m_2 \f$ in pixels (without fattening \f$ \mu = m_2 = f \f$, w = 1); radially it is that times the pair's
-    length along u, \f$ \ell_k = |p_k \cdot u| \f$. A run's points share their bump: the spread counts w times.
+    the wall hides the bore, and near the seen half's ends: \f$ \tau + F / (2\tan\alpha_r) > \f$ jump), the wall
+    pixel of a pair flies with probability f and reads a depth drawn between the wall's and the far surface's, the
+    bore's far side 2R / tan(alpha) behind the wall: beyond the threshold, with probability
+    \f$ 1 - \tau \tan\alpha / (2R) \f$, it is an opening pixel and moves its pair out by one pixel. With the wall
+    on three or four of its sides it opens nothing round it (unfattenOpenings with flyingPixels), and a flown
+    fattened pixel changes nothing. So the bump along the pair has mean and second moment
+    \f$ \mu = m_2 = f (1 - \tau \tan\alpha / (2R)) \f$ pixels; radially it is that times the pair's length along
+    u, \f$ \ell_k = |p_k \cdot u| \f$.
 
   With the least squares of the fit (its Jacobian \f$ J_k = (-u_k, -1) \f$, or without the radius when it is
   held), \f$ A = \sum J_k J_k^T \f$, the centre's bias and spread are
   \f[ \beta = [A^{-1} \textstyle\sum_k J_k (\delta_k + \mu \ell_k)]_{c}, \qquad
-      S = [A^{-1} (\textstyle\sum_k J_k J_k^T\, w (m_2 - \mu^2) \ell_k^2) A^{-1}]_{cc}, \f]
+      S = [A^{-1} (\textstyle\sum_k J_k J_k^T (m_2 - \mu^2) \ell_k^2) A^{-1}]_{cc}, \f]
   over the rim's points within thresholdPixels footprints of the circle; the term is
   \f$ \beta \beta^T + S \f$ in the wall (camera frame, m^2, rank 2). The bias is not taken off the centre (the pose
   is the detector's); the covariance covers it. A frontal view (\f$ \alpha \to 0 \f$, bumps all round) gets the
@@ -83,7 +87,8 @@ EdgeOnlyRimTerm edgeOnlyRimTerm(const std::vector<RimPoint> &rim, const std::vec
   What term adds to a covariance that holds the rim's sector term (rimSectorCovariance, on the residuals less
   term.pattern): the mean move \f$ \beta\beta^T \f$ whole, and the bumps' spread S only where it exceeds the
   sectors' (the part of \f$ S - \Sigma_{sectors} \f$ with positive eigenvalues): the sectors see the same runs of
-  bumped points in the residuals, and the two would count them twice.
+  bumped points in the residuals, and the two would count them twice. Less term.fitScaleExcess, the share of the
+  pattern the circle fit's residual scale holds.
 */
 Eigen::Matrix3d edgeOnlyRimShare(const EdgeOnlyRimTerm &term, const Eigen::Matrix3d &sectors);
 
