@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // edgeOnlyRimTerm() against a Monte Carlo of what it models: random circles seen at random tilts and ranges, their
 // rims of pixel edges moved in on the seen half by the labels' crease and out by flying pixels drawn at the declared
-// rate (runs of 2r + 1 points, each point moved by the largest bump that reaches it), and a least-squares circle
-// through each draw. The draws' mean centre error is the term's bias, their covariance its spread, within what the
-// sample size allows; the centre's NEES against the term (and the points' own noise) averages its 2 dof.
+// rate (a flown wall pixel whose drawn depth lies beyond the labels' threshold moves its pair out by one pixel), and a
+// least-squares circle through each draw. The draws' mean centre error is the term's bias, their covariance its spread,
+// within what the sample size allows; the centre's NEES against the term (and the points' own noise) averages its 2
+// dof.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -66,56 +67,30 @@ Rim rimOf(const Scene &s, double phase)
 
 /*!
   One draw of the rim's radial moves: the crease on the seen half (where the in-plane ray leaves the mouth outwards,
-  the label edge tau tan(alpha_r) inside), and on the flying arc the flying pixels' bumps: each site's wall pixel
-  flies far with probability p f (a bump of 1 + r over the 2r + 1 points about it), its fattened pixel likewise (1
-  over the same run), its wall pixel flies short of far with (1 - p) f (1 at the site alone); a point takes the
-  largest bump that reaches it. Plus independent noise of std sigma.
+  the label edge tau tan(alpha_r) inside, unless past the grazing limit), and on the flying arc each pair's wall pixel
+  flown with probability f, its depth drawn uniformly between the wall and the bore's far side 2R / tan(alpha) behind
+  it: beyond tau it is an opening pixel, the pair one pixel out. Plus independent noise of std sigma.
 */
 std::vector<double> moves(const Scene &s, const Rim &rim, const p2pvs::EdgeOnlyRimModel &m, double sigma,
                           std::mt19937 &rng)
 {
   const int n = static_cast<int>(rim.points.size());
-  const int r = m.fatteningRadius;
-  const Eigen::Vector3d sight = s.centre().normalized();
-  const double tanSight = std::tan(s.tilt);
-  const double p = std::clamp(1 - m.flyingJump * tanSight / (2 * s.R), 0.0, 1.0);
   std::uniform_real_distribution<double> U(0, 1);
   std::normal_distribution<double> G(0, 1);
-  std::vector<double> bump(n, 0.0), out(n, 0.0);
-  std::vector<bool> flies(n, false);
+  std::vector<double> out(n, 0.0);
   const double tau = m.openingSigmas * m.noise.sigma(s.Z) + m.noise.quantisation;
+  const double farSide = 2 * s.R / std::max(1e-9, std::tan(s.tilt));
   for (int k = 0; k < n; ++k) {
     const Eigen::Vector3d ray = rim.points[k].onEdge.normalized();
     const Eigen::Vector3d inPlane = ray - ray.dot(kNormal) * kNormal;
     const double tanRadial = inPlane.dot(rim.outward[k]) / std::abs(ray.dot(kNormal));
     if (tanRadial > 0 && inPlane.dot(rim.outward[k]) >= std::cos(m.grazingLimit))
       out[k] -= tau * tanRadial;
-    flies[k] = !(tanRadial > 0) || tau + 0.5 * s.footprint() / tanRadial > m.flyingJump;
+    const bool flies = !(tanRadial > 0) || tau + 0.5 * s.footprint() / tanRadial > m.flyingJump;
+    if (flies && U(rng) < m.flyingFraction && U(rng) * farSide > tau)
+      out[k] += std::abs(rim.points[k].toOpening.dot(rim.outward[k]));
+    out[k] += sigma * G(rng);
   }
-  (void)sight;
-  for (int k = 0; k < n; ++k) {
-    if (!flies[k])
-      continue;
-    const bool wallFar = U(rng) < p * m.flyingFraction, fattenedFar = U(rng) < p * m.flyingFraction;
-    const bool wallNear = U(rng) < (1 - p) * m.flyingFraction;
-    if (r == 0) {
-      bump[k] = std::max(bump[k], wallFar || wallNear ? 1.0 : 0.0);
-      continue;
-    }
-    for (int j = -r; j <= r; ++j) {
-      const int i = (k + j + n) % n;
-      if (!flies[i])
-        continue;
-      if (wallFar)
-        bump[i] = std::max(bump[i], 1.0 + r);
-      if (fattenedFar)
-        bump[i] = std::max(bump[i], 1.0);
-    }
-    if (wallNear)
-      bump[k] = std::max(bump[k], 1.0);
-  }
-  for (int k = 0; k < n; ++k)
-    out[k] += bump[k] * std::abs(rim.points[k].toOpening.dot(rim.outward[k])) + sigma * G(rng);
   return out;
 }
 
@@ -172,11 +147,10 @@ Check monteCarlo(const Scene &s, const p2pvs::EdgeOnlyRimModel &m, bool pinned, 
   return c;
 }
 
-p2pvs::EdgeOnlyRimModel mapCamera(int fattening, double flying)
+p2pvs::EdgeOnlyRimModel mapCamera(double flying)
 {
   p2pvs::EdgeOnlyRimModel m;
   m.flyingFraction = flying;
-  m.fatteningRadius = fattening;
   return m;
 }
 
@@ -193,8 +167,7 @@ TEST(FlyingRimCovariance, TheTermIsTheMonteCarlosMeanAndSpreadOnRandomCircles)
     s.Z = 0.4 + 0.8 * U(rng);
     s.tilt = (2 + 28 * U(rng)) * M_PI / 180;
     s.azimuth = 2 * M_PI * U(rng);
-    const int fattening = trial % 3 == 0 ? 0 : 1 + trial % 2;
-    p2pvs::EdgeOnlyRimModel m = mapCamera(fattening, 0.05 + 0.15 * U(rng));
+    p2pvs::EdgeOnlyRimModel m = mapCamera(0.05 + 0.15 * U(rng));
     if (trial % 4 == 1)
       m.grazingLimit = 75 * M_PI / 180;
     const bool pinned = trial % 2 == 1;
@@ -202,18 +175,18 @@ TEST(FlyingRimCovariance, TheTermIsTheMonteCarlosMeanAndSpreadOnRandomCircles)
     // The mean's standard error is the spread's over the draws; the covariance's, sqrt(2 / draws) of its scale.
     const double scale = std::sqrt(c.spread.trace() / 2);
     const double meanTolerance = 4 * scale / std::sqrt(draws) + 0.02 * c.bias.norm();
-    std::printf("  R %.1f mm, %.2f m, tilt %4.1f deg, r %d, f %.2f%s: bias %.3f mm (Monte Carlo %.3f), spread %.3f mm "
+    std::printf("  R %.1f mm, %.2f m, tilt %4.1f deg, f %.2f%s: bias %.3f mm (Monte Carlo %.3f), spread %.3f mm "
                 "(%.3f), NEES %.2f\n",
-                1e3 * s.R, s.Z, s.tilt * 180 / M_PI, fattening, m.flyingFraction, pinned ? ", radius held" : "",
+                1e3 * s.R, s.Z, s.tilt * 180 / M_PI, m.flyingFraction, pinned ? ", radius held" : "",
                 1e3 * c.bias.norm(), 1e3 * c.mean.norm(), 1e3 * scale, 1e3 * std::sqrt(c.covariance.trace() / 2),
                 c.nees);
     EXPECT_LT((c.mean - c.bias).norm(), meanTolerance) << trial;
-    // Overlapping runs make the bumps' spread a little smaller than the term's sum of runs: within 30%, and never
-    // below the Monte Carlo's by more than its sampling error.
-    EXPECT_LT(c.covariance.trace(), (1 + 4 * std::sqrt(2.0 / draws)) * c.spread.trace()) << trial;
-    EXPECT_GT(c.covariance.trace(), 0.7 * c.spread.trace()) << trial;
-    EXPECT_GT(c.nees, 1.4) << trial;
-    EXPECT_LT(c.nees, 2.4) << trial;
+    const double band = 4 * std::sqrt(2.0 / draws);
+    EXPECT_LT(c.covariance.trace(), (1 + band) * c.spread.trace()) << trial;
+    EXPECT_GT(c.covariance.trace(), (1 - band) * c.spread.trace()) << trial;
+    // The NEES of 2 dof over the draws: a standard error of sqrt(4 / draws), 0.04.
+    EXPECT_GT(c.nees, 1.8) << trial;
+    EXPECT_LT(c.nees, 2.2) << trial;
   }
 }
 
@@ -221,7 +194,7 @@ TEST(FlyingRimCovariance, WithoutFlyingPixelsAFrontalRimGetsNextToNothing)
 {
   Scene s;
   s.tilt = 0;
-  const Check c = monteCarlo(s, mapCamera(1, 0.0), false, 200, 5);
+  const Check c = monteCarlo(s, mapCamera(0.0), false, 200, 5);
   EXPECT_LT(c.bias.norm(), 1e-3 * s.footprint());
   EXPECT_LT(c.spread.trace(), 1e-12);
 }
@@ -233,7 +206,7 @@ TEST(FlyingRimCovariance, TheSeenHalfsCreaseMovesTheCentreAwayFromIt)
   Scene s;
   s.tilt = 20 * M_PI / 180;
   s.Z = 0.8;
-  const p2pvs::EdgeOnlyRimModel m = mapCamera(0, 0.0);
+  const p2pvs::EdgeOnlyRimModel m = mapCamera(0.0);
   const Check c = monteCarlo(s, m, false, 50, 9);
   const double tau = m.openingSigmas * m.noise.sigma(s.Z) + m.noise.quantisation;
   const Eigen::Vector2d towardsFar(std::cos(s.azimuth), std::sin(s.azimuth));
