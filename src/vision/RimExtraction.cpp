@@ -25,6 +25,8 @@ constexpr double kBoreSideGatePixels = 6;
 //! ... and how deep behind the wall it may be, in opening thresholds: a point far deeper is the bore's far side or
 //! its bottom, and on a bore drilled at an angle the normal's projection is off the mouth by the depth times the tilt.
 constexpr double kBoreSideDepthThresholds = 6;
+//! With flying pixels declared, a far pixel with the wall on this many of its four sides is taken as flying, not far.
+constexpr int kFlyingWallSides = 3;
 } // namespace
 
 void classifyPixels(const Cloud &cloud, const WallPlane &plane, const HoleDetectorParams &params,
@@ -170,6 +172,22 @@ void unfattenOpenings(const Cloud &cloud, const CameraIntrinsics &K, const WallP
         continue;
       far[i] = openingAt((jump - plane.offset) / along * ray - jump * plane.n);
     }
+  // A flying pixel read far opens true wall round it: a flying wall pixel at the rim, with the wall on the one side
+  // and a fattened pixel (read as wall) on the other, opens the wall beyond it, a bump of 1 + r px; a flying fattened
+  // pixel opens the true wall pixel beside it. Each has the wall on three or four of its sides, which a far pixel
+  // the fattening left far (the wall within r of it fattened, the rest of the opening far) has only at a lone corner
+  // of the opening's outline (docs/breakmap.md#flying-pixels-read-far).
+  if (params.flyingPixels)
+    for (int v = 1; v + 1 < height; ++v)
+      for (int u = 1; u + 1 < width; ++u) {
+        const std::size_t i = static_cast<std::size_t>(v) * width + u;
+        if (!far[i] || !std::isfinite(cloud[i].z))
+          continue;
+        const int walls = (labels[i - 1] == PixelClass::Wall) + (labels[i + 1] == PixelClass::Wall) +
+                          (labels[i - width] == PixelClass::Wall) + (labels[i + width] == PixelClass::Wall);
+        if (walls >= kFlyingWallSides)
+          far[i] = 0;
+      }
   std::vector<std::uint32_t> sum;
   integrate(width, height, labels, true, far, sum);
   // A wall pixel within r of a far pixel.
@@ -195,14 +213,15 @@ void extractRimPoints(const Cloud &cloud, const std::vector<PixelClass> &labels,
     // opening pixel's, was not decided by its own depth noise (the opening pixel's depth is past the threshold
     // because of it as often as not), projected on the wall along the normal: on the mouth's circle if it shows the
     // bore's side, within a few pixels of the edge.
+    // With flying pixels (params.flyingPixels) no depth at the rim is the bore's side's for sure: a flying pixel reads
+    // a depth drawn between the wall and the far surface on either side of the true edge, and one taken as the bore's
+    // side, weighing some hundred pixel edges (rimEdgePixels), pulls the circle by its own error. The rim point is the
+    // pixel edge's (docs/detector.md#flying-pixels-at-the-rim).
+    if (params.flyingPixels) {
+      rim.push_back({edge, edge, po - pw, 0.5f * (uw + uo), 0.5f * (vw + vo), false, 0.0});
+      return;
+    }
     double depth = 0;
-    // With flying pixels (params.flyingPixels): a bore side seen behind the mouth lies, on the wall, no further into
-    // the opening than the opening pixel's ray, half a pair past the edge; a flying pixel where the wall hides the
-    // bore lies further in, by its depth times its ray's slope.
-    const Eigen::Vector3d pair = po - pw;
-    const auto tooFarIn = [&](const Eigen::Vector3d &c) {
-      return params.flyingPixels && (c - edge).dot(pair) > 0.5 * pair.squaredNorm();
-    };
     const auto project = [&](int u, int v, Eigen::Vector3d &out) {
       if (u < 0 || u >= W || v < 0 || v >= H)
         return false;
@@ -215,7 +234,7 @@ void extractRimPoints(const Cloud &cloud, const std::vector<PixelClass> &labels,
       // A fattened pixel (params.fattening) reads the wall: its depth is no bore side's.
       const double nearest = params.fattening.radiusPixels > 0 ? openingThreshold(params, b.z()) : 0.0;
       if (!(s > nearest) || s > kBoreSideDepthThresholds * openingThreshold(params, b.z()) ||
-          (c - edge).norm() > kBoreSideGatePixels * (po - pw).norm() || tooFarIn(c))
+          (c - edge).norm() > kBoreSideGatePixels * (po - pw).norm())
         return false;
       out = c;
       depth = s;
@@ -228,7 +247,7 @@ void extractRimPoints(const Cloud &cloud, const std::vector<PixelClass> &labels,
       const Eigen::Vector3d b(q.x, q.y, q.z);
       const double s = plane.signedDistance(b);
       const bool fattened = params.fattening.radiusPixels > 0 && !(s > openingThreshold(params, b.z()));
-      if (s < 2 * openingThreshold(params, b.z()) && !fattened && !tooFarIn(b - s * plane.n)) {
+      if (s < 2 * openingThreshold(params, b.z()) && !fattened) {
         p = b - s * plane.n;
         depth = s;
         fromDepth = true;
