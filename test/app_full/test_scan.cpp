@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include <visp3/core/vpMath.h>
 
@@ -139,4 +140,26 @@ TEST(BreakMap, AConfigWithBothAScanAndABreakMapIsRefusedByKey)
   } catch (const p2pvs::ConfigError &e) {
     EXPECT_NE(std::string(e.what()).find("scan"), std::string::npos) << e.what();
   }
+}
+
+TEST(BreakMap, OnMatteEveryCellOfThePapersFig5RegionHolds)
+{
+  // Issue 24's acceptance: on the matte preset, with the break map's camera (fattening 1 px, flying pixels on a tenth
+  // of the edge pixels, the 1/32 px disparity step, the incidence term), the detector holds wherever the paper found
+  // the hole (Fig. 5: 30 < d < 120 cm, +-10 deg). Each trial is a rendered frame against the simulator's mouth and
+  // axis; at 10 trials a cell holds with all 10 within 1 mm and 0.5 deg. On main before the flying-pixel rules
+  // (17b61f0) 14 of these 27 cells held (docs/breakmap.md#issue-24s-acceptance-on-the-map).
+  p2pvs::ScanConfig c = p2pvs::loadScanConfigFile("config/break_map_fig5.yaml");
+  ASSERT_TRUE(c.breakMap.has_value());
+  c.trials = 10;
+  const std::vector<p2pvs::ScanRow> rows = p2pvs::runScan(c);
+  ASSERT_EQ(rows.size(), 27u) << "0.4 to 1.2 m by 0.1, 0 to 10 deg by 5";
+  int within = 0;
+  for (const p2pvs::ScanRow &r : rows) {
+    within += r.within;
+    EXPECT_EQ(p2pvs::breakMapCause(r), "")
+        << "range " << std::hypot(r.v.d, r.v.l) << " m, view angle " << std::atan2(r.v.l, r.v.d) * 180 / M_PI
+        << " deg: " << r.within << " of " << r.trials << " within";
+  }
+  std::printf("matte, the paper's Fig. 5 region: %d of %zu trials within\n", within, rows.size() * 10);
 }
