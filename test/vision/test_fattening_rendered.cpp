@@ -54,6 +54,31 @@ test::HalfResiduals residualsAtTheGoal(int radius, bool undo, int frames)
                                      });
 }
 
+//! config/break_map.yaml's camera: fattening 1 px, a tenth of the edge pixels flying, the 1/32 px disparity step and
+//! the incidence term.
+D435Settings breakMapCamera()
+{
+  D435Settings settings;
+  settings.edgeSmearing = true;
+  settings.smearRadius = 1;
+  settings.flyingFraction = 0.1;
+  settings.disparityStep = 1.0 / 32;
+  settings.angleNoise = AngleNoise::Nguyen;
+  return settings;
+}
+
+//! The rim's parameters as detectorParamsFor() sets them from that camera (the pose's; not the covariance's).
+HoleDetectorParams breakMapDetectorParams(const D435Settings &settings, const CameraIntrinsics &K)
+{
+  HoleDetectorParams params;
+  params.fattening.radiusPixels = settings.smearRadius;
+  params.fattening.jump = settings.smearJump;
+  params.flyingPixels = true;
+  params.noise.disparityStep = settings.disparityStep;
+  params.noise.fx = K.fx;
+  return params;
+}
+
 } // namespace
 
 TEST(EdgeFattening, UndoneTheRimPointsOfAFattenedFrameLieOnTheMouth)
@@ -132,21 +157,10 @@ TEST(EdgeFattening, WithFlyingPixelsTheMouthAt1m1And10DegIsWithinTheMapsMillimet
   // mouth and pulled the circle (docs/breakmap.md#the-fig-5-region-where-the-centres-error-comes-from): 2 of these 10
   // frames were 1.15 and 1.90 mm off.
   const Scene scene = test::renderedWall();
-  D435Settings settings;
-  settings.edgeSmearing = true;
-  settings.smearRadius = 1;
-  settings.flyingFraction = 0.1;
-  settings.disparityStep = 1.0 / 32;
-  settings.angleNoise = AngleNoise::Nguyen;
+  const D435Settings settings = breakMapCamera();
   SimulatedD435 camera(scene, d435Camera(), settings);
   const CameraIntrinsics K = test::detectorIntrinsics(d435Camera());
-  HoleDetectorParams params; // as detectorParamsFor() sets them from that camera
-  params.fattening.radiusPixels = settings.smearRadius;
-  params.fattening.jump = settings.smearJump;
-  params.flyingPixels = true;
-  params.noise.disparityStep = settings.disparityStep;
-  params.noise.fx = K.fx;
-  HoleDetector detector(params);
+  HoleDetector detector(breakMapDetectorParams(settings, K));
   constexpr double kRange = 1.1, kAngle = 10;
   const double a = kAngle * M_PI / 180;
   const vpHomogeneousMatrix wMc =
@@ -176,22 +190,13 @@ TEST(EdgeFattening, WithFlyingPixelsAFlyingPixelMovesTheRimByNoMoreThanItsOwnPix
   // on average. Read far, it opened the fattening's radius round it too, a bump of 2 px and 3 px wide
   // (docs/breakmap.md#flying-pixels-read-far): 0.3 px.
   const Scene scene = test::renderedWall();
-  D435Settings settings;
-  settings.edgeSmearing = true;
-  settings.smearRadius = 1;
-  settings.flyingFraction = 0.1;
-  settings.disparityStep = 1.0 / 32;
-  settings.angleNoise = AngleNoise::Nguyen;
+  const D435Settings settings = breakMapCamera();
   D435Settings none = settings;
   none.flyingFraction = 0;
   SimulatedD435 flying(scene, d435Camera(), settings), still(scene, d435Camera(), none);
   const CameraIntrinsics K = test::detectorIntrinsics(d435Camera());
-  HoleDetectorParams params; // as detectorParamsFor() sets them from the flying camera, for both frames
-  params.fattening.radiusPixels = settings.smearRadius;
-  params.fattening.jump = settings.smearJump;
-  params.flyingPixels = true;
-  params.noise.disparityStep = settings.disparityStep;
-  params.noise.fx = K.fx;
+  // as detectorParamsFor() sets them from the flying camera, for both frames
+  const HoleDetectorParams params = breakMapDetectorParams(settings, K);
   double added = 0, worst = 0;
   int frames = 0;
   for (const double range : {1.0, 1.2})
