@@ -2,6 +2,7 @@
 #include <p2pvs/config/DetectConfig.h>
 #include <p2pvs/config/FixtureConfig.h>
 
+#include <p2pvs/loop/D435HoleSensor.h>
 #include <p2pvs/loop/KukaPose.h>
 
 namespace p2pvs
@@ -47,20 +48,12 @@ DetectConfig loadDetectConfigFile(const std::string &path, std::optional<unsigne
     c.render.d435 = loadD435(ConfigNode::loadString("{}", root.file()), seed);
   c.detector = loadDetectorParams(root.childOrEmpty("detector"),
                                   servoHole(c.render.scene) ? servoHole(c.render.scene)->diameter : 0.05);
-  c.detector.noise.baseline = c.render.d435.settings.baseline;
-  c.detector.noise.subpixel = c.render.d435.settings.subpixel;
-  c.detector.noise.fx = c.render.d435.camera.intrinsics.get_px();
-  if (c.render.d435.settings.edgeSmearing) { // the rendered frame's fattening, undone at the rim
-    c.detector.fattening.radiusPixels = c.render.d435.settings.smearRadius;
-    c.detector.fattening.jump = c.render.d435.settings.smearJump;
-  }
-  c.detector.flyingPixels = c.render.d435.settings.flyingFraction > 0;
-  c.detector.flyingFraction = c.render.d435.settings.flyingFraction;
-  c.detector.flyingJump = c.render.d435.settings.flyingJump;
-  if (c.render.d435.settings.angleNoise != AngleNoise::None)
-    c.detector.grazingLimit = c.render.d435.settings.grazingLimit;
-  if (!root.childOrEmpty("detector").has("disparity_step"))
-    c.detector.noise.disparityStep = c.render.d435.settings.disparityStep; // the rendered camera's, as the servo's
+  // What the rendered camera declares, as the servo's detector is told (detectorParamsFor); a `detector:
+  // disparity_step` of the config's own stays.
+  const double disparityStep = c.detector.noise.disparityStep;
+  c.detector = declaredBy(c.render.d435, c.detector);
+  if (root.childOrEmpty("detector").has("disparity_step"))
+    c.detector.noise.disparityStep = disparityStep;
   c.fixture = readFixture(root);
   // No root.finish(): the servo's keys belong to the servo.
   return c;

@@ -21,6 +21,11 @@ HoleDetectorParams detectorParamsFor(const Scene &scene, const D435Config &d435)
     // The declared chamfer tells the detector which of the mouth's two edges it fitted (0: none declared).
     p.chamferWidth = h->chamfer.width;
   }
+  return declaredBy(d435, p);
+}
+
+HoleDetectorParams declaredBy(const D435Config &d435, HoleDetectorParams p)
+{
   p.noise.subpixel = d435.settings.subpixel;
   p.noise.baseline = d435.settings.baseline;
   p.noise.fx = d435.camera.intrinsics.get_px();

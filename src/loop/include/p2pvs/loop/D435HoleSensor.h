@@ -120,6 +120,10 @@ private:
 //! The detector's view of a rendered camera's pinhole model.
 CameraIntrinsics intrinsicsOf(const CameraModel &camera);
 
+//! p with what the rendered camera declares to the detector: its depth noise's stereo terms, its fattening, flying
+//! pixels, incidence term's grazing limit and disparity step (every other field as given).
+HoleDetectorParams declaredBy(const D435Config &d435, HoleDetectorParams p);
+
 //! Detector settings for a scene: the expected diameter is that of the scene's first hole.
 HoleDetectorParams detectorParamsFor(const Scene &scene, const D435Config &d435);
 
