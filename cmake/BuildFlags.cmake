@@ -49,6 +49,15 @@ if(P2PVS_LIBFUZZER)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# Debian 12's PCL is built as C++14, where Eigen gives its classes (pcl::PointCloud among them) their own operator
+# new, on malloc; in a C++17 build Eigen drops it for the language's aligned new. A PCL template instantiated in our
+# C++17 code (the shared_ptr deleter of a pcl::PointCloud, for one) then interposes PCL's own and frees with operator
+# delete what PCL allocated with malloc: AddressSanitizer's alloc-dealloc-mismatch in pcl::io::vtk2mesh, as soon as a
+# binary also links the detector. Every target is built with PCL's ABI instead; p2pvs_vision hands the definition to
+# the installed package's users (src/vision/CMakeLists.txt), and test_pcl_abi checks it holds.
+set(P2PVS_PCL_ABI_DEFINITIONS EIGEN_HAS_CXX17_OVERALIGN=0)
+add_compile_definitions(${P2PVS_PCL_ABI_DEFINITIONS})
+
 # ccache, when installed and no launcher was chosen: scripts/build.sh sets CCACHE_BASEDIR so that clones in other
 # folders share the cache entries.
 if(P2PVS_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)

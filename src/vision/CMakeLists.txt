@@ -28,3 +28,5 @@ target_include_directories(p2pvs_vision SYSTEM PUBLIC ${VISP_INCLUDE_DIRS})
 target_include_directories(p2pvs_vision SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 # p2pvs_devices: the D435's figures, the defaults of CameraIntrinsics and DepthNoiseModel.
 target_link_libraries(p2pvs_vision PUBLIC ${VISP_LIBRARIES} p2pvs_devices PRIVATE ${PCL_LIBRARIES})
+# PCL's ABI (cmake/BuildFlags.cmake, P2PVS_PCL_ABI_DEFINITIONS), for the installed package's users too.
+target_compile_definitions(p2pvs_vision INTERFACE ${P2PVS_PCL_ABI_DEFINITIONS})

@@ -13,8 +13,9 @@ p2pvs_add_test(test_vision
   SOURCES test_synthetic_depth.cpp test_frontal.cpp test_scan.cpp test_tilted.cpp test_negatives.cpp
           test_bad_input.cpp test_rim_circle.cpp test_pixel_footprint.cpp test_covariance.cpp
           test_rim_clusters.cpp test_priors.cpp test_wall_dropouts.cpp test_profile_axis.cpp test_depth_rounding.cpp
+          test_pcl_abi.cpp
   LIBS p2pvs_vision_test_support
-  TEST_LABELS "fast:^(SyntheticDepth|HoleDetectorBadInput|HoleDetectorCloud|HoleDetectorTilted|HoleDetectorNegatives\\.HoleOfAnotherSize|HolePriorsGates|WallDropouts\\.TheClosing|ProfileAxis|DepthRounding|HolePriorsTilt)"
+  TEST_LABELS "fast:^(SyntheticDepth|HoleDetectorBadInput|HoleDetectorCloud|HoleDetectorTilted|HoleDetectorNegatives\\.HoleOfAnotherSize|HolePriorsGates|WallDropouts\\.TheClosing|ProfileAxis|DepthRounding|HolePriorsTilt|PclAbi)"
   TIMEOUT 300)
 # Only the tests that hand the detector a pcl::PointCloud need PCL's headers.
 target_include_directories(test_vision SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
