@@ -63,7 +63,11 @@ EdgeOnlyRimTerm edgeOnlyRimTerm(const std::vector<RimPoint> &rim, const std::vec
     const double tanRadial = (ray - ray.dot(n) * n).dot(u) / along;
     const double tau = model.openingSigmas * model.noise.sigma(q.onEdge.z()) + model.noise.quantisation;
     const double incidence = (ray - ray.dot(n) * n).dot(u); // the cosine at the bore's side, seen along the ray
-    double delta = tanRadial > 0 && incidence >= std::cos(model.grazingLimit) ? -tau * tanRadial : 0.0;
+    // extractRimPoints() moves a seen-side point whose opening pixel reads the bore's side by the threshold's run
+    // along the ray (q.p off q.onEdge): the crease is taken off that point, and only an unmoved one keeps it.
+    const bool moved = (q.p - q.onEdge).squaredNorm() > 0;
+    double delta =
+        tanRadial > 0 && incidence >= std::cos(model.grazingLimit) && !moved ? -tau * tanRadial : 0.0;
     const bool flies = !(tanRadial > 0) || tau + 0.5 * circle.footprint / tanRadial > model.flyingJump;
     const double length = std::abs(q.toOpening.dot(u));
     double variance = 0;
