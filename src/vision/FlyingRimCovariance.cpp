@@ -37,7 +37,7 @@ EdgeOnlyRimTerm edgeOnlyRimTerm(const std::vector<RimPoint> &rim, const std::vec
   // (unfattenOpenings), and a flown fattened pixel changes nothing: one pixel, at the pair alone.
   const Eigen::Vector3d sight = circle.centre.normalized();
   const double tanSight = (sight - sight.dot(n) * n).norm() / std::max(1e-9, std::abs(sight.dot(n)));
-  const double tauCentre = model.openingSigmas * model.noise.sigma(circle.centre.z()) + model.noise.quantisation;
+  const double tauCentre = openingThreshold(model.openingSigmas, model.noise, circle.centre.z());
   const double mu = f * std::clamp(1 - tauCentre * tanSight / (2 * circle.radius), 0.0, 1.0), m2 = mu;
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero(), spread = Eigen::Matrix3d::Zero();
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();
@@ -61,13 +61,12 @@ EdgeOnlyRimTerm edgeOnlyRimTerm(const std::vector<RimPoint> &rim, const std::vec
     if (!(along > 0))
       continue;
     const double tanRadial = (ray - ray.dot(n) * n).dot(u) / along;
-    const double tau = model.openingSigmas * model.noise.sigma(q.onEdge.z()) + model.noise.quantisation;
+    const double tau = openingThreshold(model.openingSigmas, model.noise, q.onEdge.z());
     const double incidence = (ray - ray.dot(n) * n).dot(u); // the cosine at the bore's side, seen along the ray
     // extractRimPoints() moves a seen-side point whose opening pixel reads the bore's side by the threshold's run
     // along the ray (q.p off q.onEdge): the crease is taken off that point, and only an unmoved one keeps it.
     const bool moved = (q.p - q.onEdge).squaredNorm() > 0;
-    double delta =
-        tanRadial > 0 && incidence >= std::cos(model.grazingLimit) && !moved ? -tau * tanRadial : 0.0;
+    double delta = tanRadial > 0 && incidence >= std::cos(model.grazingLimit) && !moved ? -tau * tanRadial : 0.0;
     const bool flies = !(tanRadial > 0) || tau + 0.5 * circle.footprint / tanRadial > model.flyingJump;
     const double length = std::abs(q.toOpening.dot(u));
     double variance = 0;

@@ -14,12 +14,6 @@ namespace p2pvs
 
 namespace
 {
-//! The opening threshold at depth z: openingSigmas sigma_z(z) plus one depth step.
-double openingThreshold(const HoleDetectorParams &params, double z)
-{
-  return params.openingSigmas * params.noise.sigma(z) + params.noise.quantisation;
-}
-
 //! How far from the pixel edge (in pixels along the pair) a projected bore point may lie and still be the edge's.
 constexpr double kBoreSideGatePixels = 6;
 //! ... and how deep behind the wall it may be, in opening thresholds: a point far deeper is the bore's far side or

@@ -82,6 +82,19 @@ void unfattenOpenings(const Cloud &cloud, const CameraIntrinsics &K, const WallP
                       const HoleDetectorParams &params, const std::vector<PixelClass> &labels,
                       std::vector<PixelClass> &rimLabels, std::vector<std::uint32_t> &scratch);
 
+//! The labels' opening threshold behind the wall at depth z (m): sigmas sigma_z(z) plus one depth step. The rim's
+//! points (extractRimPoints) and the edge-only rim's covariance (edgeOnlyRimTerm) take it from here.
+inline double openingThreshold(double sigmas, const DepthNoiseModel &noise, double z)
+{
+  return sigmas * noise.sigma(z) + noise.quantisation;
+}
+
+//! The opening threshold of the detector's parameters at depth z (m).
+inline double openingThreshold(const HoleDetectorParams &params, double z)
+{
+  return openingThreshold(params.openingSigmas, params.noise, z);
+}
+
 /*!
   A rim point sits on the edge between a wall pixel and a 4-neighbour opening pixel. Where the opening pixel has
   no depth or lies far behind the wall (the wall occludes the bore), the point is placed where the ray through the
