@@ -11,26 +11,6 @@
 namespace p2pvs
 {
 
-double expectedEdgeDepth(double tau, double sigma, double step)
-{
-  // Pixels one step deeper each from the mouth on, the first at a phase drawn over one step; each reads its depth
-  // with N(0, sigma^2) and the first that passes tau is the opening pixel; the edge lies half a step before it.
-  if (!(sigma > 0) || !(step > 0))
-    return tau;
-  constexpr int kPhases = 16;
-  double sum = 0;
-  for (int k = 0; k < kPhases; ++k) {
-    double survive = 1, mean = 0;
-    for (double d = (k + 0.5) / kPhases * step; survive > 1e-9 && d < tau + 8 * sigma + step; d += step) {
-      const double p = 0.5 * std::erfc((tau - d) / (std::sqrt(2.0) * sigma));
-      mean += survive * p * std::max(0.0, d - 0.5 * step);
-      survive *= 1 - p;
-    }
-    sum += mean / (1 - survive);
-  }
-  return sum / kPhases;
-}
-
 EdgeOnlyRimModel edgeOnlyRimModel(const HoleDetectorParams &params)
 {
   EdgeOnlyRimModel m;
@@ -62,7 +42,6 @@ EdgeOnlyRimTerm edgeOnlyRimTerm(const std::vector<RimPoint> &rim, const std::vec
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero(), spread = Eigen::Matrix3d::Zero();
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();
   int inliers = 0;
-  double gridSum = 0;
   EdgeOnlyRimTerm term;
   term.pattern.assign(cluster.size(), 0.0);
   std::vector<Eigen::Vector3d> jacobians(cluster.size(), Eigen::Vector3d::Zero());
@@ -84,26 +63,14 @@ EdgeOnlyRimTerm edgeOnlyRimTerm(const std::vector<RimPoint> &rim, const std::vec
     const double tanRadial = (ray - ray.dot(n) * n).dot(u) / along;
     const double tau = openingThreshold(model.openingSigmas, model.noise, q.onEdge.z());
     const double incidence = (ray - ray.dot(n) * n).dot(u); // the cosine at the bore's side, seen along the ray
-    // The label edge lies where the bore's side, read with its noise, first passes the threshold: on average a depth
-    // c <= tau behind the wall (expectedEdgeDepth). extractRimPoints() moves a seen-side point whose opening pixel
-    // reads the bore's side by the threshold's run along the ray (q.p off q.onEdge), tau: that point lies tau - c
-    // out of the mouth, an unmoved one c inside it.
-    const bool moved = (q.p - q.onEdge).squaredNorm() > 0;
-    const double length = std::abs(q.toOpening.dot(u));
-    const double sigma = model.noise.sigma(q.onEdge.z());
-    const bool seen = tanRadial > 0 && incidence >= std::cos(model.grazingLimit);
-    const double crossing = seen ? expectedEdgeDepth(tau, sigma, length / tanRadial) : tau;
-    double delta = seen ? (moved ? (tau - crossing) * tanRadial : -crossing * tanRadial) : 0.0;
+    double delta = tanRadial > 0 && incidence >= std::cos(model.grazingLimit) ? -tau * tanRadial : 0.0;
     const bool flies = !(tanRadial > 0) || tau + 0.5 * circle.footprint / tanRadial > model.flyingJump;
+    const double length = std::abs(q.toOpening.dot(u));
     double variance = 0;
     if (flies && f > 0) {
       delta += mu * length;
       variance = (m2 - mu * mu) * length * length;
     }
-    // A moved point's edge is where the noisy depth passed the threshold: it wanders by sigma_z tan(alpha_r) from
-    // frame to frame, which dithers the grid's pattern there (EdgeOnlyRimTerm::gridShare).
-    const double jitter = moved ? sigma * tanRadial / circle.footprint : 0.0;
-    gridSum += std::exp(-4 * M_PI * M_PI * jitter * jitter);
     const Eigen::Vector3d J(-d.x() / rho, -d.y() / rho, pinned ? 0.0 : -1.0);
     residuals[k] = rho - circle.radius;
     jacobians[k] = J;
@@ -120,7 +87,6 @@ EdgeOnlyRimTerm edgeOnlyRimTerm(const std::vector<RimPoint> &rim, const std::vec
     term.pattern.assign(cluster.size(), 0.0);
     return term;
   }
-  term.gridShare = gridSum / inliers;
   const Eigen::Matrix3d inverse = A.inverse();
   if (!inverse.allFinite()) {
     term.pattern.assign(cluster.size(), 0.0);

@@ -40,14 +40,6 @@ struct EdgeOnlyRimTerm {
   */
   Eigen::Matrix3d fitScaleExcess = Eigen::Matrix3d::Zero();
   Eigen::Vector3d centreShift = Eigen::Vector3d::Zero(); //!< the model's mean move of the centre, in the wall (m)
-  /*!
-    The share of the rim grid's term (RimCircle::gridCovariance) the rim keeps: the mean over the points on the
-    circle of \f$ \exp(-4\pi^2 s_k^2) \f$, \f$ s_k = \sigma_z \tan\alpha_r / F \f$ pixels for a point that
-    extractRimPoints() moved (its edge is where the noisy depth of the bore's side passed the threshold, a Gaussian
-    dither of the grid) and 0 for the others (the wall's edge, fixed on the grid): the power of the grid's pattern
-    left under a Gaussian dither of s pixels, the points' grid errors taken as independent.
-  */
-  double gridShare = 1;
   //! The model's mean change of the free radius (m; 0 when the radius is held): a radius off the hole's by this much
   //! is the model's, not a distortion it leaves unexplained.
   double radiusShift = 0;
@@ -90,14 +82,6 @@ struct EdgeOnlyRimTerm {
 EdgeOnlyRimTerm edgeOnlyRimTerm(const std::vector<RimPoint> &rim, const std::vector<int> &cluster,
                                 const Eigen::Vector3d &n, const RimCircle &circle, double thresholdPixels,
                                 const EdgeOnlyRimModel &model);
-
-/*!
-  The mean depth behind the wall (m) of a label edge where the bore's side is seen: pixels step deeper each from the
-  mouth on (the first at a uniformly drawn phase), each read with a Gaussian noise of sigma, the first whose reading
-  passes the threshold tau is the opening pixel, and the edge lies half a step before it. tau without noise; less with
-  it, as a shallower pixel passes the threshold by its noise before a deeper one does.
-*/
-double expectedEdgeDepth(double tau, double sigma, double step);
 
 /*!
   What term adds to a covariance that holds the rim's sector term (rimSectorCovariance, on the residuals less

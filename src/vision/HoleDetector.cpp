@@ -513,10 +513,7 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
     // its centre where only part of the rim is measured in depth; how far its radius is off the known one bounds
     // how far that moved the centre, in the wall (on the approach's whole frames it was 0.7 to 1 mm off at 0.9 m,
     // 2 to 3 times the fit's own spread: RenderedNees.AWholeFrameDetectionAlongTheApproachIsConsistent).
-    // An edge-only rim (flying pixels declared) is measured all round and no part of it in depth: the free circle has
-    // none of that trade-off (docs/breakmap.md#the-seen-side-of-the-edge-only-rim).
-    if (!active.flyingPixels)
-      S.topLeftCorner<3, 3>() += radiusOff(mouth.radius - active.expectedDiameter / 2 - edgeOnly.radiusShift);
+    S.topLeftCorner<3, 3>() += radiusOff(mouth.radius - active.expectedDiameter / 2 - edgeOnly.radiusShift);
   } else if (!d.mouthFromBore) {
     // A rim of another radius than the hole's, beyond the fit's spread, was eroded or grown on one side (a
     // fattened edge opposite the stereo shadow): the centre moved by about as much, which the fit cannot see.
@@ -540,11 +537,8 @@ HoleDetection HoleDetector::Impl::run(const Cloud &in, const CameraIntrinsics &K
         rimSectorCovariance(*holes[best].points, *holes[best].rim, plane->n, mouth, active.circleThresholdPixels,
                             edgeOnly.pattern.empty() ? nullptr : &edgeOnly.pattern);
     S.topLeftCorner<3, 3>() += sectors;
-    if (active.flyingPixels) {
+    if (active.flyingPixels)
       S.topLeftCorner<3, 3>() += edgeOnlyRimShare(edgeOnly, sectors);
-      // Where the seen side's points were moved, their edges are the depth's noisy crossing, not the grid's.
-      S.topLeftCorner<3, 3>() -= (1 - edgeOnly.gridShare) * mouth.gridCovariance;
-    }
   }
   if (dropouts.closed && mouth.inliers > 0) {
     // A closed wall's rim is ragged where few of its pixels were measured, and the raggedness is shared by the rim

@@ -290,8 +290,8 @@ RimFit fitRimCircle(const std::vector<RimPoint> &rim, const std::vector<int> &cl
                                      std::pow(c.centre.norm() / params.rimSystematicRange, params.rimSystematicPower))
                       : params.rimSystematicPixels;
   const double systematic = systematicPixels * c.footprint;
-  c.gridCovariance = systematic * systematic * (Eigen::Matrix3d::Identity() - plane.n * plane.n.transpose());
-  c.centreCovariance = circleCentreCovariance(information, weightedSquares, c.inliers, e1, e2) + c.gridCovariance;
+  c.centreCovariance = circleCentreCovariance(information, weightedSquares, c.inliers, e1, e2) +
+                       systematic * systematic * (Eigen::Matrix3d::Identity() - plane.n * plane.n.transpose());
   {
     const Eigen::Matrix3d inverse = information.inverse();
     const double fitVariance =

@@ -25,8 +25,6 @@ struct RimCircle {
   //! (HoleDetectorParams::rimSystematicPixels), for a plane taken as exact (its share is added by
   //! detectionCovariance).
   Eigen::Matrix3d centreCovariance = Eigen::Matrix3d::Zero();
-  //! The grid's share of centreCovariance, \f$ (g F)^2 (I - n n^\top) \f$ (camera frame, m^2, rank 2).
-  Eigen::Matrix3d gridCovariance = Eigen::Matrix3d::Zero();
   //! Variance of radius (m^2): the fit's, with the prior's information when it was weighed against one, plus the
   //! pixel grid's share (the same systematic term as the centre's).
   double radiusVariance = 0;

@@ -149,13 +149,6 @@ void unfattenOpenings(const Cloud &cloud, const CameraIntrinsics &K, const WallP
   };
   scratch.resize(labels.size());
   std::uint32_t *far = scratch.data();
-  // With flying pixels declared: the far pixels without depth whose ray, a jump behind the wall and put back on it,
-  // moved by a pixel or more (du, dv) in the image; they open no wall pixel lying that way (see below).
-  struct Sideways {
-    int u, v;
-    double du, dv;
-  };
-  std::vector<Sideways> sideways;
   for (int v = 0; v < height; ++v)
     for (int u = 0; u < width; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * width + u;
@@ -171,15 +164,7 @@ void unfattenOpenings(const Cloud &cloud, const CameraIntrinsics &K, const WallP
       const double along = plane.n.dot(ray);
       if (std::abs(along) < 1e-9)
         continue;
-      const Eigen::Vector3d back = (jump - plane.offset) / along * ray - jump * plane.n;
-      far[i] = openingAt(back);
-      if (far[i] && params.flyingPixels && along > 0 && back.z() > 0) {
-        const double du = K.fx * back.x() / back.z() + K.cx - u, dv = K.fy * back.y() / back.z() + K.cy - v;
-        if (du * du + dv * dv >= 1) {
-          sideways.push_back({u, v, du, dv});
-          far[i] = 0;
-        }
-      }
+      far[i] = openingAt((jump - plane.offset) / along * ray - jump * plane.n);
     }
   // A flying pixel read far opens true wall round it: a flying wall pixel at the rim, with the wall on the one side
   // and a fattened pixel (read as wall) on the other, opens the wall beyond it, a bump of 1 + r px; a flying fattened
@@ -206,18 +191,6 @@ void unfattenOpenings(const Cloud &cloud, const CameraIntrinsics &K, const WallP
       if (l == PixelClass::Wall && boxSum(sum, width, height, u, v, r) > 0)
         l = PixelClass::Opening;
     }
-  // A far pixel without depth whose ray, going a jump deeper, moves a pixel or more towards wall pixels lies where the
-  // bore's side is seen behind the rim: a surface seen there deepens by less than a jump from one pixel to the next
-  // (jump tan(alpha) >= one pixel's footprint), so the sensor fattened nothing there, and the pixel's lost depth is
-  // the incidence term's or a material's. It opens the wall pixels within r of it but those lying the way its ray moved
-  // (docs/breakmap.md#the-seen-side-of-the-edge-only-rim).
-  for (const Sideways &f : sideways)
-    for (int y = std::max(0, f.v - r); y <= std::min(height - 1, f.v + r); ++y)
-      for (int x = std::max(0, f.u - r); x <= std::min(width - 1, f.u + r); ++x) {
-        PixelClass &l = rimLabels[static_cast<std::size_t>(y) * width + x];
-        if (l == PixelClass::Wall && !((x - f.u) * f.du + (y - f.v) * f.dv > 0))
-          l = PixelClass::Opening;
-      }
 }
 
 void extractRimPoints(const Cloud &cloud, const std::vector<PixelClass> &labels, const CameraIntrinsics &K,
@@ -238,25 +211,8 @@ void extractRimPoints(const Cloud &cloud, const std::vector<PixelClass> &labels,
     // a depth drawn between the wall and the far surface on either side of the true edge, and one taken as the bore's
     // side, weighing some hundred pixel edges (rimEdgePixels), pulls the circle by its own error. The rim point is the
     // pixel edge's (docs/detector.md#flying-pixels-at-the-rim).
-    // Where the bore's side is seen behind the edge (the edge's ray, going deeper, moves towards the wall pixel), the
-    // bore's side reads Opening only from an opening threshold behind the wall on: the edge lies inside the mouth by
-    // the threshold's run along the ray, and the ray's point that deep, put back on the wall along n, is on the mouth.
-    // Only where the opening pixel has depth and is not far (a far or lost pixel is no bore side seen behind the rim).
     if (params.flyingPixels) {
-      Eigen::Vector3d p = edge;
-      const pcl::PointXYZ &q = cloud[static_cast<std::size_t>(vo) * W + uo];
-      if (std::isfinite(q.z)) {
-        const double s = plane.signedDistance(Eigen::Vector3d(q.x, q.y, q.z));
-        const Eigen::Vector3d ray = edge.normalized();
-        const double along = plane.n.dot(ray);
-        const bool far = params.fattening.radiusPixels > 0 && !(s < params.fattening.jump);
-        if (along > 0 && !far) {
-          const Eigen::Vector3d lateral = (ray - along * plane.n) / along; // on the wall per metre of depth
-          if (lateral.dot(pw - po) > 0)
-            p = edge + openingThreshold(params, edge.z()) * lateral;
-        }
-      }
-      rim.push_back({p, edge, po - pw, 0.5f * (uw + uo), 0.5f * (vw + vo), false, 0.0});
+      rim.push_back({edge, edge, po - pw, 0.5f * (uw + uo), 0.5f * (vw + vo), false, 0.0});
       return;
     }
     double depth = 0;

@@ -186,10 +186,9 @@ TEST(EdgeFattening, WithFlyingPixelsAFlyingPixelMovesTheRimByNoMoreThanItsOwnPix
   // disparity step, the incidence term) at the matte Fig. 5 region's far cells, where 1 mm is 0.4 px. The flying
   // pixels are drawn from their own stream, so the same seed without them is the same frame with none flying: the
   // rim points' mean distance to the true mouth, with them less without them, is what they move the rim by. A flying
-  // pixel opens at most itself, a one-pixel bump outwards on a tenth of the rim's pixels at most; where it reads a
-  // depth short of the jump on the side where the bore's side is seen, its edge's point is moved out by the opening
-  // threshold's run along the ray too (thr tan(angle)): a tenth of (1 px + that) on average. Read far, it opened the
-  // fattening's radius round it too, a bump of 2 px and 3 px wide (docs/breakmap.md#flying-pixels-read-far): 0.3 px.
+  // pixel opens at most itself, a one-pixel bump outwards on a tenth of the rim's pixels at most: a tenth of a pixel
+  // on average. Read far, it opened the fattening's radius round it too, a bump of 2 px and 3 px wide
+  // (docs/breakmap.md#flying-pixels-read-far): 0.3 px.
   const Scene scene = test::renderedWall();
   const D435Settings settings = breakMapCamera();
   D435Settings none = settings;
@@ -198,7 +197,7 @@ TEST(EdgeFattening, WithFlyingPixelsAFlyingPixelMovesTheRimByNoMoreThanItsOwnPix
   const CameraIntrinsics K = test::detectorIntrinsics(d435Camera());
   // as detectorParamsFor() sets them from the flying camera, for both frames
   const HoleDetectorParams params = breakMapDetectorParams(settings, K);
-  double added = 0, worst = 0, bound = 0;
+  double added = 0, worst = 0;
   int frames = 0;
   for (const double range : {1.0, 1.2})
     for (const double angle : {5.0, 10.0})
@@ -237,16 +236,13 @@ TEST(EdgeFattening, WithFlyingPixelsAFlyingPixelMovesTheRimByNoMoreThanItsOwnPix
           ASSERT_GT(points, 40) << range << " m, " << angle << " deg, seed " << seed;
           mean[k] /= points;
         }
-        const double threshold = params.openingSigmas * params.noise.sigma(range) + params.noise.quantisation;
-        bound += settings.flyingFraction * (1 + threshold * std::tan(a) / footprint);
         added += mean[0] - mean[1];
         worst = std::max(worst, mean[0] - mean[1]);
         ++frames;
       }
   added /= frames;
-  bound /= frames;
   std::printf("1.0 and 1.2 m, 5 and 10 deg, %d frames: the flying pixels move the rim outwards by %+.3f px on "
-              "average, %+.3f px at worst (bound %.3f px)\n",
-              frames, added, worst, bound);
-  EXPECT_LT(added, bound);
+              "average, %+.3f px at worst\n",
+              frames, added, worst);
+  EXPECT_LT(added, settings.flyingFraction);
 }
