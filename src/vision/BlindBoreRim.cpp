@@ -13,7 +13,7 @@ void blindBoreRim(const std::vector<RimPoint> &rim, const WallPlane &plane, cons
   const double w = std::max(0.0, hole.chamferWidth), h = std::max(0.0, hole.chamferDepth);
   for (RimPoint &q : out) {
     const double z = q.onEdge.z();
-    const double threshold = params.openingSigmas * params.noise.sigma(z) + params.noise.quantisation;
+    const double threshold = openingThreshold(params, z);
     const Eigen::Vector3d in =
         q.toOpening.norm() > 0 ? Eigen::Vector3d(q.toOpening.normalized()) : Eigen::Vector3d::Zero();
     // A measured point inside its pixel edge is no side: the side, projected on the wall along the normal, lands on

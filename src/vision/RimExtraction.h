@@ -83,7 +83,8 @@ void unfattenOpenings(const Cloud &cloud, const CameraIntrinsics &K, const WallP
                       std::vector<PixelClass> &rimLabels, std::vector<std::uint32_t> &scratch);
 
 //! The labels' opening threshold behind the wall at depth z (m): sigmas sigma_z(z) plus one depth step. The rim's
-//! points (extractRimPoints) and the edge-only rim's covariance (edgeOnlyRimTerm) take it from here.
+//! points (extractRimPoints), the blind bore's lip (blindBoreRim) and the edge-only rim's covariance (edgeOnlyRimTerm)
+//! take it from here.
 inline double openingThreshold(double sigmas, const DepthNoiseModel &noise, double z)
 {
   return sigmas * noise.sigma(z) + noise.quantisation;
