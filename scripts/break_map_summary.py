@@ -28,7 +28,6 @@ def summarise(path):
             p95 = float(r["pos_err_p95_mm"]) if r["pos_err_p95_mm"] else float("nan")
             print(f"  broken: {r['range']} m, {r['view_angle']} deg: {r['within']} of {r['trials']} within, "
                   f"centre p95 {p95:.2f} mm ({r['cause']})")
-    return held == len(rows)
 
 
 if __name__ == "__main__":

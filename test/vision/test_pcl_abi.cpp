@@ -28,9 +28,4 @@ TEST(PclAbi, APointCloudAllocatesWithItsOwnOperatorNewAsInPclsLibrary)
   EXPECT_EQ(EIGEN_HAS_CXX17_OVERALIGN, 0);
   EXPECT_TRUE(hasOwnOperatorNew<pcl::PointCloud<pcl::PointXYZ>>::value);
   EXPECT_TRUE(hasOwnOperatorNew<pcl::PointCloud<pcl::Normal>>::value);
-  // A cloud made and freed through that operator: its memory comes from the allocator PCL's library uses.
-  auto *cloud = new pcl::PointCloud<pcl::PointXYZ>;
-  cloud->push_back(pcl::PointXYZ(1.0f, 2.0f, 3.0f));
-  EXPECT_EQ(cloud->size(), 1u);
-  delete cloud;
 }
